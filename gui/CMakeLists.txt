@@ -11,9 +11,11 @@ add_library(attendant_gui_lib STATIC
   console_controller.cpp
   console_options.cpp
   console_recorder.cpp
+  enrollment_adapter.cpp
   image_adapter.cpp
   main_window.cpp
   parameter_adapter.cpp
+  remote_connection.cpp
   recognition_adapter.cpp
   scene_adapter.cpp
   scene_feeder.cpp
@@ -24,6 +26,7 @@ add_library(attendant_gui_lib STATIC
   ${console_resources})
 set_target_properties(attendant_gui_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(attendant_gui_lib PUBLIC attendant_widgets attendant_runtime Qt5::Widgets
+                                        attendant_io_transport
                                         PRIVATE CLI11::CLI11 yaml-cpp)
 set_source_files_properties(console_options.cpp PROPERTIES
   COMPILE_DEFINITIONS ATTENDANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

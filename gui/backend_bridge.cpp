@@ -32,6 +32,8 @@ struct BackendBridge::Inbox {
   BoundedQueue<msg::CommandReply> replies{kEventCapacity};
   BoundedQueue<msg::AttitudeMonitor> attitude{kAttitudeCapacity};
   BoundedQueue<msg::GaitState> gait{kAttitudeCapacity};
+  // One per captured frame (up to 30 Hz) while enrolling.
+  BoundedQueue<msg::EnrollmentStatus> enrollment{kEventCapacity};
 };
 
 namespace {
@@ -89,6 +91,11 @@ BackendBridge::BackendBridge(Backend& backend) : inbox_(std::make_shared<Inbox>(
            [](Inbox& in, const std::shared_ptr<const msg::AttitudeMonitor>& m) {
              in.attitude.push(m);
            }));
+  subscriptions_.push_back(
+      into(backend, topics::kEnrollmentStatus, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::EnrollmentStatus>& m) {
+             in.enrollment.push(m);
+           }));
   subscribeScene(backend);
 }
 
@@ -135,12 +142,14 @@ BridgeFrame BackendBridge::take() {
   frame.replies = inbox_->replies.drain();
   frame.attitude = inbox_->attitude.drain();
   frame.gait = inbox_->gait.drain();
+  frame.enrollment = inbox_->enrollment.drain();
   return frame;
 }
 
 std::uint64_t BackendBridge::dropped() const {
   return inbox_->states.dropped() + inbox_->events.dropped() + inbox_->speech.dropped() +
-         inbox_->replies.dropped() + inbox_->attitude.dropped() + inbox_->gait.dropped();
+         inbox_->replies.dropped() + inbox_->attitude.dropped() + inbox_->gait.dropped() +
+         inbox_->enrollment.dropped();
 }
 
 }  // namespace attendant::gui

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "backend/msgs/enrollment_msgs.h"
 #include "backend/msgs/escort_msgs.h"
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/operation_msgs.h"
@@ -41,6 +42,7 @@ struct BridgeFrame {
   std::vector<std::shared_ptr<const msg::CommandReply>> replies;
   std::vector<std::shared_ptr<const msg::AttitudeMonitor>> attitude;
   std::vector<std::shared_ptr<const msg::GaitState>> gait;
+  std::vector<std::shared_ptr<const msg::EnrollmentStatus>> enrollment;
 };
 
 // Thread-safe. The subscriptions end with the bridge; callbacks already in

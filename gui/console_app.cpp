@@ -14,6 +14,7 @@
 #include "gui/console_options.h"
 #include "gui/console_recorder.h"
 #include "gui/main_window.h"
+#include "gui/remote_connection.h"
 #include "gui/screenshot_runner.h"
 #include "gui/session_review.h"
 #include "widgets/scene3d_view.h"
@@ -27,6 +28,18 @@ namespace {
 
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
+constexpr int kExitUnreachable = 1;  // a remote backend that does not answer
+
+Result<std::unique_ptr<Backend>> createEmbeddedBackend(const ConsoleOptions& options,
+                                                       const Config& config) {
+  BackendOptions backend_options;
+  backend_options.scenario_path = options.scenario;
+  backend_options.session_path = options.session;
+  backend_options.replay_mode = options.replay;
+  backend_options.seed = options.seed;
+  backend_options.config = config;
+  return Backend::create(std::move(backend_options));
+}
 
 }  // namespace
 
@@ -47,16 +60,14 @@ int runConsole(int argc, char** argv) {
     return kExitUsage;
   }
   setLogLevel(config->getString("logging.level"));
-  BackendOptions backend_options;
-  backend_options.scenario_path = options.scenario;
-  backend_options.session_path = options.session;
-  backend_options.replay_mode = options.replay;
-  backend_options.seed = options.seed;
-  backend_options.config = config.value();
-  auto created = Backend::create(std::move(backend_options));
+  const bool remote = !options.connect.empty();
+  auto created =
+      remote ? connectRemoteBackend({options.connect, options.keys_dir, options.console_name},
+                                    config.value())
+             : createEmbeddedBackend(options, config.value());
   if (!created.isOk()) {
     std::cerr << "attendant: " << created.status().message() << "\n";
-    return kExitUsage;
+    return created.status().code() == StatusCode::kUnavailable ? kExitUnreachable : kExitUsage;
   }
   std::unique_ptr<Backend> backend = std::move(created.value());
 
@@ -73,12 +84,15 @@ int runConsole(int argc, char** argv) {
   MainWindow window;
   const auto info = backend->sourceInfo();
   const bool review = !options.session.empty();
-  const QString title = QString::fromStdString(
-      info.kind + ": " +
-      (review ? options.session + " (" + options.replay + ")" : options.scenario));
+  const std::string what = remote   ? info.description
+                           : review ? options.session + " (" + options.replay + ")"
+                                    : options.scenario;
+  const QString title = QString::fromStdString(info.kind + ": " + what);
   ConsoleController controller(*backend, window, title);
-  // A review is played from the timeline, not with Simulation > Pause.
-  controller.setRealtimeRate(review ? 0.0 : options.rate);
+  // A review is played from the timeline, not with Simulation > Pause; a
+  // remote robot is not paused from here.
+  controller.setRealtimeRate(review || remote ? 0.0 : options.rate);
+  controller.setRemote(remote);
   ConsoleRecorder recorder(*backend, window, options.scenario);
   std::unique_ptr<QSettings> settings;
   const bool screenshot = !options.screenshot_path.empty();
@@ -119,7 +133,8 @@ int runConsole(int argc, char** argv) {
     runner->start();
   }
   // A review starts paused at the beginning; a live run starts at once.
-  if (!review) backend->start(options.rate);
+  // (A remote mirror is paced by the robot's telemetry, not by the rate.)
+  if (!review) backend->start(remote ? 1.0 : options.rate);
   const int code = app.exec();
   session_review.reset();
   backend->stop();

@@ -2,10 +2,13 @@
 
 #include <QAction>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QStatusBar>
 
+#include "backend/io/transport/lease_book.h"
 #include "backend/runtime/backend.h"
 #include "gui/command_catalog.h"
+#include "gui/enrollment_adapter.h"
 #include "gui/image_adapter.h"
 #include "gui/main_window.h"
 #include "gui/parameter_adapter.h"
@@ -18,6 +21,7 @@
 #include "widgets/camera_view.h"
 #include "widgets/command_pad.h"
 #include "widgets/diagnostics_bar.h"
+#include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
 #include "widgets/parameter_panel.h"
@@ -52,6 +56,16 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
           [this](const QString& kind) { sendCommand(kind); });
   connect(window_.commandPad(), &widgets::CommandPad::emergencyStopRequested, this,
           [this] { emergencyStop(); });
+  widgets::EnrollmentPanel* enrollment = window_.enrollmentPanel();
+  connect(enrollment, &widgets::EnrollmentPanel::startRequested, this, [this](const QString& name) {
+    sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_START)), name);
+  });
+  connect(enrollment, &widgets::EnrollmentPanel::cancelRequested, this, [this] {
+    sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_CANCEL)));
+  });
+  connect(enrollment, &widgets::EnrollmentPanel::deleteRequested, this, [this](const QString& id) {
+    sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_DELETE)), id);
+  });
   connect(window_.parameterPanel(), &widgets::ParameterPanel::parameterEdited, this,
           &ConsoleController::onParameterEdited);
   connect(window_.parameterPanel(), &widgets::ParameterPanel::saveProfileRequested, this,
@@ -71,17 +85,41 @@ void ConsoleController::startRefresh(int period_ms) {
   timer_.start(period_ms);
 }
 
-std::uint64_t ConsoleController::sendCommand(const QString& kind_name) {
+std::uint64_t ConsoleController::sendCommand(const QString& kind_name, const QString& argument) {
   msg::CommandKind kind;
   if (!commandKindFromName(kind_name, &kind)) {
-    window_.commandPad()->showResult(kind_name, false, tr("unknown command"));
+    showResult(kind_name, false, tr("unknown command"));
     return 0;
   }
-  const std::uint64_t id =
-      backend_.sendCommand(kind, ::attendant::Command_Source_OPERATOR, kIssuer);
+  if (remote_ && io::isMotionCommand(kind) && !confirmFirstMotion(kind_name)) {
+    showResult(kind_name, false, tr("not sent: not confirmed"));
+    return 0;
+  }
+  const std::uint64_t id = backend_.sendCommand(kind, ::attendant::Command_Source_OPERATOR, kIssuer,
+                                                argument.toStdString());
   pending_commands_.insert(id, kind_name);
   window_.statusBar()->showMessage(tr("sent %1 (id %2)").arg(kind_name).arg(id), 3000);
   return id;
+}
+
+bool ConsoleController::confirmFirstMotion(const QString& kind_name) {
+  if (motion_confirmed_) return true;
+  const bool confirmed =
+      confirm_motion_
+          ? confirm_motion_(kind_name)
+          : QMessageBox::question(
+                &window_, tr("Move the robot?"),
+                tr("This console operates the robot at %1.\nSend %2? (asked once per connection)")
+                    .arg(source_title_, kind_name)) == QMessageBox::Yes;
+  motion_confirmed_ = confirmed;
+  return confirmed;
+}
+
+void ConsoleController::onLinkEvent(const msg::Event& event) {
+  const bool lost = event.kind == "connection_lost";
+  window_.setConnectionBanner(lost ? tr("DISCONNECTED: %1").arg(qs(event.detail)) : QString());
+  window_.commandPad()->setConnected(!lost);
+  window_.enrollmentPanel()->setConnected(!lost);
 }
 
 std::uint64_t ConsoleController::emergencyStop() {
@@ -123,9 +161,15 @@ void ConsoleController::refresh() {
     window_.attitudeView()->addSample(attitudeSample(*sample));
   }
   for (const auto& gait : frame.gait) window_.gaitView()->addSample(gaitSample(*gait));
+  for (const auto& status : frame.enrollment) {
+    window_.enrollmentPanel()->setProgress(enrollmentProgress(*status));
+  }
   for (const auto& event : frame.events) {
     // Behaviours that log their own transitions get no second copy from here.
     if (event->kind == "state") backend_reports_states_ = true;
+    if (event->kind == "connection_lost" || event->kind == "connection_restored") {
+      onLinkEvent(*event);
+    }
     if (!session_event_log_) window_.eventLog()->append(eventEntry(*event));
   }
   for (const auto& speech : frame.speech) {
@@ -184,8 +228,17 @@ void ConsoleController::handleReplies(const BridgeFrame& frame) {
   for (const auto& reply : frame.replies) {
     const auto it = pending_commands_.find(reply->command_id);
     if (it == pending_commands_.end()) continue;  // a gesture's or a scenario's command
-    window_.commandPad()->showResult(it.value(), reply->accepted, qs(reply->reason));
+    showResult(it.value(), reply->accepted, qs(reply->reason));
     pending_commands_.erase(it);
+  }
+}
+
+void ConsoleController::showResult(const QString& kind_name, bool accepted, const QString& reason) {
+  msg::CommandKind kind;
+  if (commandKindFromName(kind_name, &kind) && msg::isEnrollmentCommand(kind)) {
+    window_.enrollmentPanel()->showReply(kind_name, accepted, reason);
+  } else {
+    window_.commandPad()->showResult(kind_name, accepted, reason);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <QString>
 #include <QTimer>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "gui/backend_bridge.h"
@@ -43,8 +44,18 @@ class ConsoleController : public QObject {
   // deterministic tests call it after stepping the backend.
   void refresh();
 
-  // As if the operator pressed the button; returns the command id.
-  std::uint64_t sendCommand(const QString& kind);
+  // Operating a remote robot: the first motion command asks the operator to
+  // confirm, and a lost link (the mirror's connection_lost event) freezes the
+  // views under a banner and disables the command pad until it returns.
+  void setRemote(bool remote) { remote_ = remote; }
+  // Replaces the confirmation dialog (tests); returns whether to send.
+  void setMotionConfirmation(std::function<bool(const QString& kind)> confirm) {
+    confirm_motion_ = std::move(confirm);
+  }
+
+  // As if the operator pressed the button; returns the command id (0 when
+  // nothing was sent). `argument`: ENROLL_START's name, ENROLL_DELETE's id.
+  std::uint64_t sendCommand(const QString& kind, const QString& argument = QString());
   std::uint64_t emergencyStop();
   // Reviewing a session: the event log already holds every event of the
   // session (SessionReview), so replayed events, speech and transitions are
@@ -64,6 +75,10 @@ class ConsoleController : public QObject {
   void syncParameters();
   void handleStates(const BridgeFrame& frame);
   void handleReplies(const BridgeFrame& frame);
+  // The command's result where it was issued: the enrollment panel or the pad.
+  void showResult(const QString& kind_name, bool accepted, const QString& reason);
+  bool confirmFirstMotion(const QString& kind_name);
+  void onLinkEvent(const msg::Event& event);
 
   Backend& backend_;
   MainWindow& window_;
@@ -86,6 +101,9 @@ class ConsoleController : public QObject {
   bool backend_reports_states_ = false;
   bool session_event_log_ = false;
   double realtime_rate_ = 0.0;
+  bool remote_ = false;
+  bool motion_confirmed_ = false;
+  std::function<bool(const QString&)> confirm_motion_;
 };
 
 }  // namespace attendant::gui

@@ -15,9 +15,11 @@ std::string defaultScenarioPath() {
 
 std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* options) {
   CLI::App app{"attendant: the operator console with an embedded backend"};
-  app.add_option("--scenario", options->scenario,
-                 "Scenario YAML file for the simulator (default: sessions/scenarios/default.yaml)")
-      ->check(CLI::ExistingFile);
+  auto* scenario =
+      app.add_option(
+             "--scenario", options->scenario,
+             "Scenario YAML file for the simulator (default: sessions/scenarios/default.yaml)")
+          ->check(CLI::ExistingFile);
   auto* session = app.add_option("--session", options->session,
                                  "Recorded session (MCAP) to review instead of the simulator")
                       ->check(CLI::ExistingFile);
@@ -29,12 +31,31 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
   app.add_option("--record", options->record,
                  "Record the live run into this MCAP file (File > Record session does it too)")
       ->excludes(session);
-  app.add_option("--seed", options->seed, "Random seed; overrides the scenario's seed");
+  auto* connect =
+      app.add_option("--connect", options->connect,
+                     "Operate the backend at this endpoint (attendant-backend --listen), "
+                     "e.g. tcp://127.0.0.1:7400, instead of embedding one")
+          ->excludes(session)
+          ->excludes(scenario);
+  app.add_option("--keys", options->keys_dir,
+                 "With --connect: key folder from `attendant-backend keygen DIR` (console "
+                 "certificate and the server's public certificate, CURVE)")
+      ->check(CLI::ExistingDirectory)
+      ->needs(connect);
+  app.add_option("--name", options->console_name,
+                 "With --connect: this console's name in the robot's audit log")
+      ->needs(connect);
+  app.add_option("--seed", options->seed, "Random seed; overrides the scenario's seed")
+      ->excludes(connect);
+  // With --connect the robot's config is in force; the panel edits it there.
   app.add_option("--config", options->config_files, "Config YAML file(s), applied in order")
-      ->check(CLI::ExistingFile);
-  app.add_option("--set", options->assignments, "key=value config override (repeatable)");
+      ->check(CLI::ExistingFile)
+      ->excludes(connect);
+  app.add_option("--set", options->assignments, "key=value config override (repeatable)")
+      ->excludes(connect);
   app.add_option("--rate", options->rate, "Simulation speed as a factor of real time")
-      ->check(CLI::Range(0.01, 100.0));
+      ->check(CLI::Range(0.01, 100.0))
+      ->excludes(connect);
   app.add_option("--layout", options->layout_file,
                  "INI file the dock layout is restored from and saved to");
   auto* shot = app.add_option("--screenshot", options->screenshot_path,
@@ -50,7 +71,7 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;
   }
-  if (options->scenario.empty() && options->session.empty()) {
+  if (options->scenario.empty() && options->session.empty() && options->connect.empty()) {
     options->scenario = defaultScenarioPath();
   }
   return std::nullopt;

@@ -14,6 +14,12 @@ struct ConsoleOptions {
   std::string session;
   std::string replay = "view";
   std::string record;  // record the live run into this MCAP file from the start
+  // A remote backend (`attendant-backend --listen`) to operate instead of
+  // embedding one, the CURVE key folder of `keygen`, and this console's name
+  // in the robot's audit log.
+  std::string connect;
+  std::string keys_dir;
+  std::string console_name = "console";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> config_files;
   std::vector<std::string> assignments;  // --set key=value

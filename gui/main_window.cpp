@@ -4,10 +4,12 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "gui/command_catalog.h"
 #include "widgets/attitude_monitor_view.h"
@@ -15,6 +17,7 @@
 #include "widgets/camera_view.h"
 #include "widgets/command_pad.h"
 #include "widgets/diagnostics_bar.h"
+#include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
 #include "widgets/parameter_panel.h"
@@ -27,13 +30,14 @@ namespace {
 
 constexpr char kGeometryKey[] = "layout/geometry";
 constexpr char kStateKey[] = "layout/state";
-constexpr int kLayoutVersion = 2;  // bump when docks are added or renamed
+constexpr int kLayoutVersion = 3;  // bump when docks are added or renamed
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       camera_(new widgets::CameraView(tr("Camera"), this)),
+      banner_(new QLabel(this)),
       depth_(new widgets::CameraView(tr("Depth"), this)),
       behavior_(new widgets::BehaviorView(this)),
       events_(new widgets::EventLogView(this)),
@@ -43,6 +47,7 @@ MainWindow::MainWindow(QWidget* parent)
       diagnostics_(new widgets::DiagnosticsBar(this)),
       recognition_(new widgets::RecognitionView(this)),
       gait_(new widgets::GaitView(this)),
+      enrollment_(new widgets::EnrollmentPanel(this)),
       timeline_(new widgets::TimelineWidget(this)) {
   setObjectName("attendantMainWindow");
   setWindowTitle(tr("Attendant console"));
@@ -53,7 +58,20 @@ MainWindow::MainWindow(QWidget* parent)
 
   // The colour camera is the central view (a main window needs one); every
   // other view is a dock that can be moved, floated, closed and restored.
-  setCentralWidget(camera_);
+  auto* central = new QWidget(this);
+  auto* central_layout = new QVBoxLayout(central);
+  central_layout->setContentsMargins(0, 0, 0, 0);
+  central_layout->setSpacing(0);
+  banner_->setObjectName("connectionBanner");
+  banner_->setAlignment(Qt::AlignCenter);
+  banner_->setWordWrap(true);
+  banner_->setStyleSheet(
+      "QLabel#connectionBanner { background: #b71c1c; color: white; font-weight: bold; "
+      "padding: 6px; }");
+  banner_->hide();
+  central_layout->addWidget(banner_);
+  central_layout->addWidget(camera_, 1);
+  setCentralWidget(central);
   QDockWidget* depth = addDock("depthDock", tr("Depth"), depth_, Qt::RightDockWidgetArea);
   QDockWidget* behavior =
       addDock("behaviorDock", tr("Behaviour"), behavior_, Qt::RightDockWidgetArea);
@@ -61,6 +79,8 @@ MainWindow::MainWindow(QWidget* parent)
       addDock("parameterDock", tr("Parameters"), parameters_, Qt::RightDockWidgetArea);
   QDockWidget* recognition =
       addDock("recognitionDock", tr("Recognition"), recognition_, Qt::RightDockWidgetArea);
+  QDockWidget* enrollment =
+      addDock("enrollmentDock", tr("Enrollment"), enrollment_, Qt::RightDockWidgetArea);
   QDockWidget* commands = addDock("commandDock", tr("Commands"), pad_, Qt::RightDockWidgetArea);
   QDockWidget* attitude =
       addDock("attitudeDock", tr("Attitude monitor"), attitude_, Qt::BottomDockWidgetArea);
@@ -76,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent)
   scene->raise();
   tabifyDockWidget(behavior, parameters);
   tabifyDockWidget(behavior, recognition);
+  tabifyDockWidget(recognition, enrollment);
   behavior->raise();
   splitDockWidget(attitude, events, Qt::Horizontal);
   tabifyDockWidget(attitude, gait);
@@ -168,7 +189,17 @@ void MainWindow::resetLayout() {
   restoreState(default_state_, kLayoutVersion);
   timeline_dock_->setFloating(false);
   timeline_dock_->setVisible(review_);
+  if (!shown_behavior_.isEmpty()) showViewsFor(shown_behavior_);
   statusBar()->showMessage(tr("layout reset"), 3000);
+}
+
+void MainWindow::setConnectionBanner(const QString& text) {
+  banner_->setText(text);
+  banner_->setVisible(!text.isEmpty());
+}
+
+QString MainWindow::connectionBanner() const {
+  return banner_->isHidden() ? QString() : banner_->text();
 }
 
 void MainWindow::setSourceTitle(const QString& title) {
@@ -182,10 +213,22 @@ void MainWindow::setReviewMode(bool review) {
 }
 
 void MainWindow::showViewsFor(const QString& behavior) {
-  const QString dock = behavior == "following" ? "recognitionDock"
-                       : behavior == "escort"  ? "attitudeDock"
-                                               : QString();
-  if (auto* widget = findChild<QDockWidget*>(dock)) widget->raise();
+  shown_behavior_ = behavior;
+  // Views of what only one behaviour publishes (the base robot has no
+  // attitude monitor or gait; the escort recognises no one) are hidden for
+  // the other; View > Reset layout applies this again.
+  const bool escort = behavior == "escort";
+  const bool following = behavior == "following";
+  if (escort || following) {
+    for (const char* name : {"attitudeDock", "gaitDock"}) {
+      if (auto* dock = findChild<QDockWidget*>(name)) dock->setVisible(escort);
+    }
+    for (const char* name : {"recognitionDock", "enrollmentDock"}) {
+      if (auto* dock = findChild<QDockWidget*>(name)) dock->setVisible(following);
+    }
+  }
+  const QString front = following ? "recognitionDock" : escort ? "attitudeDock" : QString();
+  if (auto* widget = findChild<QDockWidget*>(front)) widget->raise();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

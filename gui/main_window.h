@@ -8,6 +8,7 @@
 
 class QAction;
 class QDockWidget;
+class QLabel;
 class QSettings;
 
 namespace attendant::widgets {
@@ -16,6 +17,7 @@ class BehaviorView;
 class CameraView;
 class CommandPad;
 class DiagnosticsBar;
+class EnrollmentPanel;
 class EventLogView;
 class GaitView;
 class ParameterPanel;
@@ -39,8 +41,13 @@ class MainWindow : public QMainWindow {
   void useLayoutSettings(QSettings* settings);
   void resetLayout();
   void setSourceTitle(const QString& title);
-  // Brings the views of a behaviour to the front of their tab groups
-  // (attitude for escort, recognition for following).
+  // A red banner above the camera view (the link to a remote robot is
+  // down); an empty text hides it.
+  void setConnectionBanner(const QString& text);
+  QString connectionBanner() const;
+  // Shows the views of a behaviour and hides those of the other (attitude
+  // and gait for escort, recognition and enrollment for following), and brings the main
+  // one to the front of its tab group.
   void showViewsFor(const QString& behavior);
 
   widgets::CameraView* cameraView() const { return camera_; }
@@ -53,6 +60,7 @@ class MainWindow : public QMainWindow {
   widgets::DiagnosticsBar* diagnosticsBar() const { return diagnostics_; }
   widgets::RecognitionView* recognitionView() const { return recognition_; }
   widgets::GaitView* gaitView() const { return gait_; }
+  widgets::EnrollmentPanel* enrollmentPanel() const { return enrollment_; }
   widgets::Scene3dView* sceneView() const { return scene_; }
   QAction* pauseAction() const { return pause_; }
   // File > Record session (checkable; ConsoleRecorder acts on it).
@@ -76,6 +84,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
 
   widgets::CameraView* camera_;
+  QLabel* banner_;
   widgets::CameraView* depth_;
   widgets::BehaviorView* behavior_;
   widgets::EventLogView* events_;
@@ -85,12 +94,14 @@ class MainWindow : public QMainWindow {
   widgets::DiagnosticsBar* diagnostics_;
   widgets::RecognitionView* recognition_;
   widgets::GaitView* gait_;
+  widgets::EnrollmentPanel* enrollment_;
   widgets::Scene3dView* scene_ = nullptr;
   widgets::TimelineWidget* timeline_;
   QDockWidget* timeline_dock_ = nullptr;  // not in docks_: hidden for live runs
   QAction* pause_ = nullptr;
   QAction* record_ = nullptr;
   bool review_ = false;
+  QString shown_behavior_;  // the last one shown, for Reset layout
   QList<QDockWidget*> docks_;
   QByteArray default_state_;
   QSettings* settings_ = nullptr;

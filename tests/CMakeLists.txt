@@ -6,7 +6,7 @@ include(GoogleTest)
 # need it skip with a message when it is absent. ATTENDANT_DATA_DIR overrides.
 set(ATTENDANT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared real data")
 
-add_library(attendant_test_support STATIC support/test_paths.cpp)
+add_library(attendant_test_support STATIC support/test_paths.cpp support/run_command.cpp)
 target_link_libraries(attendant_test_support PUBLIC attendant_compile_options GTest::gtest)
 target_compile_definitions(attendant_test_support PRIVATE
   ATTENDANT_DATA_DIR="${ATTENDANT_DATA_DIR}"

@@ -12,6 +12,7 @@ add_library(attendant_widgets STATIC
   command_pad.cpp
   depth_colormap.cpp
   diagnostics_bar.cpp
+  enrollment_panel.cpp
   event_filter_proxy.cpp
   event_log_model.cpp
   event_log_view.cpp

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "backend/apps/escort_summary.h"
+#include "backend/control/following/follow_metrics.h"
 #include "backend/runtime/backend.h"
 
 namespace attendant {
@@ -16,7 +18,9 @@ namespace attendant {
 // Thread-safe: bus callbacks may arrive on backend threads.
 class RunSummary {
  public:
-  // Subscribes to the backend's event, speech, state and ground-truth topics.
+  // Subscribes to the backend's event, speech, state and ground-truth topics,
+  // and to the following topics for the following metrics (present in the
+  // document once a command was accepted and /following/state was published).
   explicit RunSummary(Backend& backend);
 
   // Metric keys end with their unit: _m, _s, _ms, _deg, _frac, _count, _hz.
@@ -30,6 +34,11 @@ class RunSummary {
     std::string detail;
   };
   void addEvent(Stamp t, std::string kind, std::string detail);
+  void subscribeFollowing(Backend& backend);
+  // Following metrics (control/following/follow_metrics.h) into `metrics`
+  // and the lost/reacquired times into document["following"]; nothing when
+  // the run never followed. Called with mutex_ held.
+  void addFollowingMetrics(nlohmann::json* metrics, nlohmann::json* document) const;
 
   Backend& backend_;
   mutable std::mutex mutex_;
@@ -40,6 +49,8 @@ class RunSummary {
   bool have_previous_robot_ = false;
   Eigen::Vector3d previous_robot_ = Eigen::Vector3d::Zero();
   double robot_distance_m_ = 0.0;
+  control::FollowMetricsRecorder following_;  // guarded by mutex_
+  EscortSummary escort_;                      // locks itself
   std::vector<Subscription> subscriptions_;
 };
 

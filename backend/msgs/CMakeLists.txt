@@ -4,6 +4,7 @@ set(proto_root ${CMAKE_CURRENT_SOURCE_DIR}/proto)
 set(proto_out ${CMAKE_CURRENT_BINARY_DIR}/proto)
 set(proto_files
     attendant/diagnostics.proto
+    attendant/enrollment.proto
     attendant/escort.proto
     attendant/envelope.proto
     attendant/following.proto
@@ -69,6 +70,7 @@ attendant_module(attendant_msgs
     operation_convert.cpp
     escort_convert.cpp
     following_convert.cpp
+    enrollment_convert.cpp
     topics.cpp
   DEPENDS
     attendant_core attendant_msgs_proto)

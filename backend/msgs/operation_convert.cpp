@@ -9,6 +9,12 @@ bool parseCommandKind(const std::string& name, CommandKind* kind) {
          *kind != ::attendant::Command_Kind_KIND_UNSPECIFIED;
 }
 
+bool isEnrollmentCommand(CommandKind kind) {
+  return kind == ::attendant::Command_Kind_ENROLL_START ||
+         kind == ::attendant::Command_Kind_ENROLL_CANCEL ||
+         kind == ::attendant::Command_Kind_ENROLL_DELETE;
+}
+
 std::string commandSourceName(CommandSource source) {
   return ::attendant::Command_Source_Name(source);
 }
@@ -19,10 +25,11 @@ void toProto(const Command& in, ::attendant::Command* out) {
   out->set_kind(in.kind);
   out->set_source(in.source);
   out->set_issuer(in.issuer);
+  out->set_argument(in.argument);
 }
 
 Command fromProto(const ::attendant::Command& in) {
-  return {in.id(), fromProto(in.timestamp()), in.kind(), in.source(), in.issuer()};
+  return {in.id(), fromProto(in.timestamp()), in.kind(), in.source(), in.issuer(), in.argument()};
 }
 
 void toProto(const CommandReply& in, ::attendant::CommandReply* out) {

@@ -25,7 +25,12 @@ struct Command {
   CommandKind kind = ::attendant::Command_Kind_KIND_UNSPECIFIED;
   CommandSource source = ::attendant::Command_Source_SOURCE_UNSPECIFIED;
   std::string issuer;
+  std::string argument;  // ENROLL_START: person name; ENROLL_DELETE: user id or name
 };
+
+// ENROLL_START, ENROLL_CANCEL, ENROLL_DELETE: answered by the recognition
+// stage, not by the behaviour.
+bool isEnrollmentCommand(CommandKind kind);
 
 struct CommandReply {
   std::uint64_t command_id = 0;

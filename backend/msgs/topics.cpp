@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "backend/msgs/convert.h"
+#include "backend/msgs/enrollment_convert.h"
 #include "backend/msgs/escort_convert.h"
 #include "backend/msgs/following_convert.h"
 
@@ -67,6 +68,7 @@ std::vector<TopicInfo> buildRegistry() {
       describe(topics::kRecognitionScores, 30.0, R::kOutput),
       describe(topics::kRecognitionFusion, 30.0, R::kOutput),
       describe(topics::kFollowState, 0.0, R::kOutput),
+      describe(topics::kEnrollmentStatus, 0.0, R::kOutput),
   };
 }
 

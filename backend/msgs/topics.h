@@ -10,6 +10,7 @@
 #include <typeindex>
 #include <vector>
 
+#include "backend/msgs/enrollment_msgs.h"
 #include "backend/msgs/escort_msgs.h"
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/operation_msgs.h"
@@ -56,6 +57,7 @@ inline constexpr Topic<msg::PeopleTracks> kPeople{"/perception/people"};
 inline constexpr Topic<msg::ModalityScores> kRecognitionScores{"/recognition/scores"};
 inline constexpr Topic<msg::FusionResult> kRecognitionFusion{"/recognition/fusion"};
 inline constexpr Topic<msg::FollowState> kFollowState{"/following/state"};
+inline constexpr Topic<msg::EnrollmentStatus> kEnrollmentStatus{"/enrollment/status"};
 }  // namespace topics
 
 enum class TopicRole {

@@ -22,6 +22,7 @@ attendant_module(attendant_recognition
     body/utkinect_reader.cpp
     body/body_features.cpp
     body/min_max_scaler.cpp
+    body/model_codec.cpp
     body/platt_scaling.cpp
     body/svm_classifier.cpp
     body/svm_grid_search.cpp

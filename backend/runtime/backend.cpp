@@ -122,7 +122,8 @@ Status Backend::wire(std::unique_ptr<Source> source, Config config, std::uint64_
     pipeline_->addStage(std::make_unique<control::FollowingStage>());
   }
   for (auto& stage : extra_stages) pipeline_->addStage(std::move(stage));
-  pipeline_->addStage(std::make_unique<CommandAuditStage>());
+  // A mirrored backend audits its own commands; its events arrive here.
+  if (!source_->mirrorsBackend()) pipeline_->addStage(std::make_unique<CommandAuditStage>());
   return pipeline_->connect(config_, Rng(seed_));
 }
 
@@ -148,11 +149,13 @@ void Backend::start(double rate_factor) { pipeline_->startRealtime(rate_factor);
 void Backend::stop() { pipeline_->stopRealtime(); }
 
 std::uint64_t Backend::sendCommand(msg::CommandKind kind, msg::CommandSource source,
-                                   const std::string& issuer) {
+                                   const std::string& issuer, const std::string& argument) {
   msg::Command command;
   command.kind = kind;
   command.source = source;
   command.issuer = issuer;
+  command.argument = argument;
+  if (auto forwarded = source_->forwardCommand(command)) return *forwarded;
   return commands_->submit(std::move(command));
 }
 
@@ -169,6 +172,10 @@ Status Backend::setParameter(const std::string& key, const std::string& value_te
     Config candidate = config_;
     Status status = candidate.set(key, value_text, "parameter");
     if (!status.isOk()) return status;
+    // A mirrored backend decides; the local copy follows only what it took.
+    if (auto forwarded = source_->forwardParameter(key, value_text)) {
+      if (!forwarded->isOk()) return *forwarded;
+    }
     config_ = candidate;
     updated = config_;
   }

@@ -78,9 +78,10 @@ class Backend {
   }
 
   // Queues a command; it reaches the behaviour on the next step. Returns its
-  // id; the answer comes on /command_reply with that id.
+  // id; the answer comes on /command_reply with that id. `argument`: what
+  // the kind needs (ENROLL_START: a person name; ENROLL_DELETE: a user id).
   std::uint64_t sendCommand(msg::CommandKind kind, msg::CommandSource source,
-                            const std::string& issuer);
+                            const std::string& issuer, const std::string& argument = {});
 
   // Validates and applies one parameter live. Parameters marked not live are
   // refused while the backend runs.

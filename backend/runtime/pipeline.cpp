@@ -100,6 +100,8 @@ bool Pipeline::step() {
 }
 
 void Pipeline::maybePublishDiagnostics() {
+  // The mirrored backend's own diagnostics arrive instead.
+  if (source_.mirrorsBackend()) return;
   const Stamp now = source_.clock().now();
   if (now < next_diagnostics_) return;
   next_diagnostics_ = now + diagnostics_period_;
@@ -164,6 +166,8 @@ void Pipeline::realtimeSourceLoop(double rate_factor) {
   const Stamp sim_start = source_.clock().now();
   while (!stop_requested_.load()) {
     if (!advanceSource()) break;
+    // A mirroring source waits for its backend's messages itself.
+    if (source_.mirrorsBackend()) continue;
     // Sleep until the wall time that corresponds to the new simulated time.
     const double sim_elapsed = (source_.clock().now() - sim_start).toSeconds();
     const Stamp wake_at = wall_start + Duration::seconds(sim_elapsed / rate_factor);

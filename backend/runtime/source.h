@@ -2,11 +2,14 @@
 // imported log or real devices. Downstream stages cannot tell them apart.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "backend/core/clock.h"
 #include "backend/core/status.h"
 #include "backend/core/time.h"
+#include "backend/msgs/operation_msgs.h"
 
 namespace attendant {
 
@@ -20,7 +23,8 @@ struct SourceInfo {
   Duration duration;        // nominal length; zero when unbounded
 };
 
-// Not thread-safe: the pipeline calls it from one thread at a time.
+// Not thread-safe: the pipeline calls it from one thread at a time, except
+// the forward* methods, which any thread may call.
 class Source {
  public:
   virtual ~Source() = default;
@@ -40,6 +44,22 @@ class Source {
   // latest message of every topic) and continues from there.
   virtual Status seek(Bus& /*bus*/, Stamp /*t*/) {
     return failedPrecondition("the source '" + info().kind + "' cannot seek");
+  }
+
+  // A source that mirrors another backend (a remote robot) relays that
+  // backend's diagnostics and is paced by its messages, so the pipeline
+  // neither publishes its own diagnostics nor sleeps between steps.
+  virtual bool mirrorsBackend() const { return false; }
+  // A mirroring source carries the operator's commands and parameter changes
+  // to the backend it mirrors. nullopt: handle them locally (every other
+  // source). A forwarded command's reply arrives on /command_reply with the
+  // returned id.
+  virtual std::optional<std::uint64_t> forwardCommand(const msg::Command& /*command*/) {
+    return std::nullopt;
+  }
+  virtual std::optional<Status> forwardParameter(const std::string& /*key*/,
+                                                 const std::string& /*value_text*/) {
+    return std::nullopt;
   }
 };
 

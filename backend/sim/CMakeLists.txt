@@ -12,9 +12,11 @@ attendant_module(attendant_sim
     robot_body.cpp
     attitude_model.cpp
     people_bodies.cpp
+    face_texture.cpp
     scene_builder.cpp
     camera_rig.cpp
     enrollment_capture.cpp
+    gesture_script_score.cpp
     simulator.cpp
   DEPENDS
     attendant_runtime_base attendant_sim_render attendant_sim_body)

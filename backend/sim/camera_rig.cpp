@@ -65,6 +65,23 @@ CameraMount cameraMountFor(RobotType type) {
   return mount;
 }
 
+VisiblePerson visiblePerson(std::uint32_t person_id, const PersonSpec& spec, const PersonBody& body,
+                            const PersonWorldPose& pose) {
+  VisiblePerson person;
+  person.person_id = person_id;
+  person.pose = pose;
+  person.appearance.upper = spec.upper_color;
+  person.appearance.lower = spec.lower_color;
+  person.appearance.skin = spec.skin_color;
+  person.appearance.hair = spec.hair_color;
+  person.appearance.object_id = object_ids::kFirstPerson + static_cast<int>(person_id) - 1;
+  if (body.faces) {
+    person.faces = &*body.faces;
+    if (!body.face_textures.empty()) person.face_textures = &body.face_textures;
+  }
+  return person;
+}
+
 CameraRig::CameraRig(const Scenario& scenario, Rng rng)
     : mount_(cameraMountFor(scenario.robot.type)),
       depth_model_(depthOptions(scenario), rng.fork("depth")),
@@ -124,8 +141,12 @@ CameraCapture CameraRig::capture(Stamp stamp, const Pose2D& robot,
       const double bearing_to_camera =
           std::atan2(camera_position.y() - head.y(), camera_position.x() - head.x());
       const double relative = normalizeAngle(person.pose.head_yaw - bearing_to_camera);
-      if (std::abs(relative) < OrlFaceSet::kMaxFaceYaw)
-        look.face = &person.faces->viewFor(relative);
+      if (std::abs(relative) < OrlFaceSet::kMaxFaceYaw) {
+        const std::size_t view = person.faces->viewIndexFor(relative);
+        const bool coloured =
+            person.face_textures != nullptr && view < person.face_textures->size();
+        look.face = coloured ? &(*person.face_textures)[view] : &person.faces->images()[view];
+      }
     }
     addPerson(person.pose.joints, person.pose.head_yaw, person.pose.head_pitch, look, &scene_);
   }

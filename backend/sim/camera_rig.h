@@ -34,7 +34,16 @@ struct VisiblePerson {
   PersonWorldPose pose;
   PersonAppearance appearance;
   const OrlFaceSet* faces = nullptr;
+  // Textures parallel to faces->images() (skin-coloured); nullptr: the grey
+  // images themselves.
+  const std::vector<cv::Mat>* face_textures = nullptr;
 };
+
+// Person `person_id` (1-based; object id kFirstPerson + person_id - 1) as
+// the rig draws them: the spec's dress, skin and hair colours and the body's
+// skin-coloured face textures. `body` must outlive the returned value.
+VisiblePerson visiblePerson(std::uint32_t person_id, const PersonSpec& spec, const PersonBody& body,
+                            const PersonWorldPose& pose);
 
 struct CameraCapture {
   msg::RawImage color;  // rgb8

@@ -63,13 +63,8 @@ Result<EnrollmentCapture> captureEnrollment(const Scenario& scenario, int frames
     activity.walking = true;
     activity.speed = 0.8;
     activity.gait_phase = std::fmod(t * 0.6, 1.0);
-    VisiblePerson person;
-    person.person_id = 1;
-    person.pose = worldPose(bodies.front(), pose, activity);
-    person.appearance.upper = room.people.front().upper_color;
-    person.appearance.lower = room.people.front().lower_color;
-    person.appearance.object_id = object_ids::kFirstPerson;
-    person.faces = bodies.front().faces ? &*bodies.front().faces : nullptr;
+    const VisiblePerson person = visiblePerson(1, room.people.front(), bodies.front(),
+                                               worldPose(bodies.front(), pose, activity));
     CameraCapture capture =
         rig.capture(Stamp::fromSeconds(t), room.robot.pose, std::nullopt, 0.0, {person});
     out.frames.push_back({std::move(capture.color), std::move(capture.skeletons)});

@@ -4,6 +4,7 @@
 
 #include "backend/core/data_paths.h"
 #include "backend/sim/body/body_dimensions.h"
+#include "backend/sim/face_texture.h"
 
 namespace attendant::sim {
 
@@ -37,7 +38,10 @@ std::vector<PersonBody> loadPeopleBodies(const Scenario& scenario,
       }
       auto faces = OrlFaceSet::load(data + "/faces/orl", spec.face_subject);
       if (faces.isOk()) {
-        body.faces = std::move(faces.value());
+        body.faces.emplace(std::move(faces.value()));
+        for (const cv::Mat& grey : body.faces->images()) {
+          body.face_textures.push_back(colorizeFace(grey, spec.skin_color));
+        }
       } else {
         warnings->push_back("person '" + spec.name + "': " + faces.status().message());
       }

@@ -18,7 +18,9 @@ namespace attendant::sim {
 struct PersonBody {
   std::unique_ptr<HumanKinematics> kinematics;
   std::optional<OrlFaceSet> faces;  // absent when the face data is not available
-  bool measured = false;            // dimensions from the real subject (else a typical adult)
+  // faces->images() coloured in the person's skin tone (RGB), same order.
+  std::vector<cv::Mat> face_textures;
+  bool measured = false;  // dimensions from the real subject (else a typical adult)
 };
 
 // World-frame joints and head direction of a person right now.

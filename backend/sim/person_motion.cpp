@@ -49,7 +49,15 @@ void PersonMotion::advanceActive(double t, double dt) {
       pose_.yaw = normalizeAngle(pose_.yaw + turn);
       // Slow down while facing away from the target, as people do when turning.
       const double alignment = std::max(0.0, std::cos(angleDifference(wanted_yaw, pose_.yaw)));
-      const double speed = std::min(current_.speed * alignment, distance / dt);
+      double wanted = current_.speed * alignment;
+      // Brake so as to stand at the target (v^2 = 2 a d, d to the arrival
+      // radius), unless the script walks on from it.
+      if (!walksOn()) {
+        wanted = std::min(wanted,
+                          std::sqrt(2.0 * spec_.accel * std::max(0.0, distance - kArrivalRadius)));
+      }
+      speed_ += std::clamp(wanted - speed_, -spec_.accel * dt, spec_.accel * dt);
+      const double speed = std::min(speed_, distance / dt);
       pose_.x += speed * std::cos(pose_.yaw) * dt;
       pose_.y += speed * std::sin(pose_.yaw) * dt;
       activity_.walking = true;
@@ -81,15 +89,30 @@ void PersonMotion::advanceActive(double t, double dt) {
   }
   activity_.walking = false;
   activity_.speed = 0.0;
+  if (!active_ && walksOn()) return;  // arrived, walking on: keep the speed
+  speed_ = 0.0;
+}
+
+bool PersonMotion::walksOn() const {
+  if (next_step_ >= spec_.script.size()) return false;
+  const ScriptStep& next = spec_.script[next_step_];
+  return next.action == ActionType::kWalkTo && next.at < 0.0;
 }
 
 void PersonMotion::step(double t, double dt) {
   startNextStepIfDue(t);
   if (active_) {
     advanceActive(t, dt);
+    // Arrived at a waypoint the script walks on from: the next walk takes
+    // this step (the arriving step did not move), so there is no pause.
+    if (!active_ && walksOn()) {
+      startNextStepIfDue(t);
+      advanceActive(t, dt);
+    }
   } else {
     activity_.walking = false;
     activity_.speed = 0.0;
+    speed_ = 0.0;
   }
   // Turning on the way with the target behind walks at speed 0, where the
   // stride is 0 too: the phase stays (0/0 would make it NaN for good, and

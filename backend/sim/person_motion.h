@@ -1,6 +1,8 @@
 // Moves one simulated person through their script: walking to targets,
 // turning, stopping and the timed gestures, with the gait phase the body
-// model needs.
+// model needs. Walking speed changes by at most PersonSpec::accel: a walker
+// speeds up from standing, slows down in a sharp turn and brakes to stand
+// at a target where the script does not walk straight on.
 #pragma once
 
 #include <cstddef>
@@ -46,6 +48,9 @@ class PersonMotion {
  private:
   void startNextStepIfDue(double t);
   void advanceActive(double t, double dt);
+  // Whether the step after the current one is a walk that starts at once
+  // (the person walks on through the current target instead of stopping).
+  bool walksOn() const;
 
   static constexpr double kDefaultStride = 1.4;   // m, two steps; typical adult walk
   static constexpr double kMaxTurnRate = 2.5;     // rad/s
@@ -59,6 +64,7 @@ class PersonMotion {
   bool active_ = false;
   ScriptStep current_;
   double step_started_ = 0.0;  // s
+  double speed_ = 0.0;         // m/s, walking speed, changed at most spec_.accel
 };
 
 }  // namespace attendant::sim

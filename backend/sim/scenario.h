@@ -16,6 +16,11 @@ namespace attendant::sim {
 
 using RgbColor = std::array<std::uint8_t, 3>;
 
+// A person's default skin tone (a light one: hue 36 deg, saturation 0.33)
+// and hair (near black).
+inline constexpr RgbColor kDefaultSkinColor{224, 180, 150};
+inline constexpr RgbColor kDefaultHairColor{45, 38, 35};
+
 struct Wall {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
@@ -102,7 +107,15 @@ struct PersonSpec {
   int body_subject = 1;  // UTKinect subject number (joints_sNN_e01.txt)
   RgbColor upper_color{200, 40, 40};
   RgbColor lower_color{40, 40, 60};
+  // Skin tone (face, neck, forearms; the face's chroma, its brightness comes
+  // from the ORL image) and hair (the skull).
+  RgbColor skin_color = kDefaultSkinColor;
+  RgbColor hair_color = kDefaultHairColor;
   Pose2D pose;
+  // m/s^2: the largest change of walking speed, starting, slowing for a turn
+  // and stopping alike (people reach or leave walking speed in about one
+  // step, 0.5-1 s; they do not stop dead).
+  double accel = 1.5;
   bool enroll = false;  // enroll at start (the user)
   std::vector<ScriptStep> script;
 };

@@ -141,8 +141,8 @@ ScriptStep readStep(YamlMapReader& s) {
 
 void readPeople(YamlMapReader& root, Scenario* scenario) {
   for (auto& p : root.list("people")) {
-    p.allowKeys(
-        {"name", "role", "face", "body", "upper_color", "lower_color", "pose", "enroll", "script"});
+    p.allowKeys({"name", "role", "face", "body", "upper_color", "lower_color", "skin_color",
+                 "hair_color", "pose", "accel", "enroll", "script"});
     PersonSpec person;
     person.name = p.requiredText("name");
     const std::string role =
@@ -154,7 +154,10 @@ void readPeople(YamlMapReader& root, Scenario* scenario) {
     person.body_subject = static_cast<int>(p.integer("body", 1, 1, 10));
     person.upper_color = color(p, "upper_color", person.upper_color);
     person.lower_color = color(p, "lower_color", person.lower_color);
+    person.skin_color = color(p, "skin_color", person.skin_color);
+    person.hair_color = color(p, "hair_color", person.hair_color);
     if (person.role != PersonRole::kWheelchairUser) person.pose = pose(p, "pose", true);
+    person.accel = p.number("accel", person.accel, 0.2, 20.0, "m/s^2");
     person.enroll = p.flag("enroll", person.role == PersonRole::kUser);
     for (auto& s : p.list("script")) person.script.push_back(readStep(s));
     scenario->people.push_back(person);

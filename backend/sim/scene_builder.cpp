@@ -9,7 +9,6 @@ namespace {
 
 Rgb toRgb(const RgbColor& c) { return {c[0], c[1], c[2]}; }
 
-constexpr Rgb kSkin{224, 180, 150};
 constexpr Rgb kShoes{35, 30, 30};
 constexpr Rgb kFloor{150, 140, 125};
 constexpr Rgb kWall{200, 200, 195};
@@ -27,6 +26,8 @@ constexpr double kShinRadius = 0.05;
 constexpr double kFootRadius = 0.04;
 constexpr double kHeadRadius = 0.1;
 constexpr double kNeckRadius = 0.05;
+constexpr double kNapeShare = 0.6;     // of the neck, from the head joint, covered by hair behind
+constexpr double kNapeRadius = 0.052;  // m
 // ORL images (92 x 112) show the face with some hair and background: about
 // a real head's width across.
 constexpr double kFaceWidth = 0.17;  // m
@@ -137,6 +138,7 @@ void addPerson(const JointPositions& j, double head_yaw, double head_pitch,
   const int id = look.object_id;
   const Rgb upper = toRgb(look.upper);
   const Rgb lower = toRgb(look.lower);
+  const Rgb skin = toRgb(look.skin);
   // The torso's rounded top ends at the shoulder line, not above it.
   const Eigen::Vector3d hip_centre = joint(j, Joint::kHipCenter);
   const Eigen::Vector3d shoulder_centre = joint(j, Joint::kShoulderCenter);
@@ -146,7 +148,7 @@ void addPerson(const JointPositions& j, double head_yaw, double head_pitch,
   addCapsule(joint(j, Joint::kHipLeft), joint(j, Joint::kHipRight), kHipRadius, lower, id, scene);
   addCapsule(joint(j, Joint::kShoulderLeft), joint(j, Joint::kShoulderRight),
              kUpperArmRadius + 0.01, upper, id, scene);
-  addCapsule(joint(j, Joint::kShoulderCenter), joint(j, Joint::kHead), kNeckRadius, kSkin, id,
+  addCapsule(joint(j, Joint::kShoulderCenter), joint(j, Joint::kHead), kNeckRadius, skin, id,
              scene);
   for (const bool left : {true, false}) {
     const Joint shoulder = left ? Joint::kShoulderLeft : Joint::kShoulderRight;
@@ -158,8 +160,8 @@ void addPerson(const JointPositions& j, double head_yaw, double head_pitch,
     const Joint ankle = left ? Joint::kAnkleLeft : Joint::kAnkleRight;
     const Joint foot = left ? Joint::kFootLeft : Joint::kFootRight;
     addCapsule(joint(j, shoulder), joint(j, elbow), kUpperArmRadius, upper, id, scene);
-    addCapsule(joint(j, elbow), joint(j, wrist), kForearmRadius, kSkin, id, scene);
-    addCapsule(joint(j, wrist), joint(j, hand), kForearmRadius * 0.9, kSkin, id, scene);
+    addCapsule(joint(j, elbow), joint(j, wrist), kForearmRadius, skin, id, scene);
+    addCapsule(joint(j, wrist), joint(j, hand), kForearmRadius * 0.9, skin, id, scene);
     addCapsule(joint(j, hip), joint(j, knee), kThighRadius, lower, id, scene);
     addCapsule(joint(j, knee), joint(j, ankle), kShinRadius, lower, id, scene);
     addCapsule(joint(j, ankle), joint(j, foot), kFootRadius, kShoes, id, scene);
@@ -168,9 +170,17 @@ void addPerson(const JointPositions& j, double head_yaw, double head_pitch,
   Sphere skull;
   skull.centre = head;
   skull.radius = kHeadRadius;
-  skull.color = kSkin;
+  // Hair all round: from behind, a head shows no skin (the face quad is
+  // single-sided), as a real head does.
+  skull.color = toRgb(look.hair);
   skull.object_id = id;
   scene->spheres.push_back(skull);
+  // Hair over the nape: from behind only the lower neck shows skin. As
+  // narrow as the neck, so it hides no more of the view past the head.
+  const Eigen::Vector3d backward(-std::cos(head_yaw), -std::sin(head_yaw), 0.0);
+  const Eigen::Vector3d nape = head + kNapeShare * (shoulder_centre - head);
+  addCapsule(head + backward * 0.03, nape + backward * 0.03, kNapeRadius, toRgb(look.hair), id,
+             scene);
 
   // The face: a quad just in front of the head, facing where the head looks.
   const Eigen::Matrix3d head_rotation = (Eigen::AngleAxisd(head_yaw, Eigen::Vector3d::UnitZ()) *
@@ -189,7 +199,7 @@ void addPerson(const JointPositions& j, double head_yaw, double head_pitch,
   face.corners = {centre - half_width + half_height, centre + half_width + half_height,
                   centre + half_width - half_height, centre - half_width - half_height};
   if (look.face != nullptr) face.texture = *look.face;
-  face.color = kSkin;
+  face.color = skin;
   face.object_id = id;
   scene->quads.push_back(face);
 }

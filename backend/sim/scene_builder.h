@@ -1,7 +1,7 @@
 // Turns the simulated world into render primitives for the RGB-D camera:
 // the static map, the wheelchair, pickable objects and people (limbs as
-// capsules, the head as a sphere with the identity's real face image on a
-// quad in front of it).
+// capsules, the head as a hair-coloured sphere with the identity's real face
+// image on a quad in front of it).
 #pragma once
 
 #include <opencv2/core/mat.hpp>
@@ -30,9 +30,13 @@ void addStaticWorld(const Scenario& scenario, RenderScene* scene);
 void addWheelchair(const Pose2D& chair, double grip_bar_height, RenderScene* scene);
 
 struct PersonAppearance {
-  RgbColor upper;                 // shirt: torso and upper arms
-  RgbColor lower;                 // trousers: hips and legs
-  const cv::Mat* face = nullptr;  // grey ORL face image for the current view; nullptr: plain skin
+  RgbColor upper;                     // shirt: torso and upper arms
+  RgbColor lower;                     // trousers: hips and legs
+  RgbColor skin = kDefaultSkinColor;  // neck, forearms, hands, an untextured face
+  RgbColor hair = kDefaultHairColor;  // the skull around the face
+  // The ORL face image for the current view (RGB in the skin tone, or grey);
+  // nullptr: plain skin.
+  const cv::Mat* face = nullptr;
   int object_id = object_ids::kFirstPerson;
 };
 

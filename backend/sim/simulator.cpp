@@ -237,14 +237,8 @@ void Simulator::publishCamera(Bus& bus, Stamp stamp) {
   std::vector<VisiblePerson> people;
   people.reserve(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i) {
-    VisiblePerson person;
-    person.person_id = static_cast<std::uint32_t>(i + 1);
-    person.pose = personWorldPose(i);
-    person.appearance.upper = scenario_.people[i].upper_color;
-    person.appearance.lower = scenario_.people[i].lower_color;
-    person.appearance.object_id = object_ids::kFirstPerson + static_cast<int>(i);
-    person.faces = bodies_[i].faces ? &*bodies_[i].faces : nullptr;
-    people.push_back(std::move(person));
+    people.push_back(visiblePerson(static_cast<std::uint32_t>(i + 1), scenario_.people[i],
+                                   bodies_[i], personWorldPose(i)));
   }
   std::optional<Pose2D> chair;
   if (robot_.hasWheelchair()) chair = robot_.wheelchairPose();

@@ -6,7 +6,7 @@ enrollment:
   store_path:
     type: string
     default: ""
-    doc: Enrollment store (SQLite) to load the user from; empty enrolls the scenario's user at start from simulated captures.
+    doc: Enrollment store (SQLite) to load the user from and to store users enrolled with ENROLL_START in; empty enrolls the scenario's user at start from simulated captures and keeps ENROLL_START users in memory only.
     live: false
   user:
     type: string
@@ -19,7 +19,7 @@ enrollment:
     unit: "1"
     min: 30
     max: 3000
-    doc: Camera frames of the simulated enrollment session (30 Hz) for a scenario's user.
+    doc: Camera frames of an enrollment capture, both the simulated session (30 Hz) of a scenario's user and a live capture started with ENROLL_START.
     live: false
   face_background:
     type: string

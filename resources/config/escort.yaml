@@ -253,7 +253,7 @@ escort:
     live: false
   face_alpha_color:
     type: double
-    default: 6.0
+    default: 5.0
     unit: "1"
     min: 0.0
     max: 1000.0
@@ -301,11 +301,11 @@ escort:
     live: false
   face_z_min:
     type: double
-    default: 1.0
+    default: 1.05
     unit: "m"
     min: 0.0
     max: 3.0
-    doc: "Face PF: Z_min."
+    doc: "Face PF: Z_min; above a seated user's collar and hands, so skin there (neck, a pointing hand) does not count as the face."
     live: false
   face_z_max:
     type: double
@@ -323,6 +323,14 @@ escort:
     max: 0.5
     doc: "Face PF: side of the square around a particle whose HSV histogram is compared."
     live: false
+  face_depth_tolerance:
+    type: double
+    default: 0.08
+    unit: "m"
+    min: 0.01
+    max: 2.0
+    doc: "Face PF: a particle counts only where the measured depth at its pixel is within this of its own depth, so skin seen through the box (hands, arms below it) does not."
+    live: false
   face_respawn_fraction:
     type: double
     default: 0.1
@@ -333,11 +341,59 @@ escort:
     live: false
   face_found_weight_sum:
     type: double
-    default: 60.0
+    default: 0.6
     unit: "1"
     min: 0.0
     max: 10000.0
-    doc: "Face PF: 'face found' when the summed unnormalised weight reaches this (scale with the particle count)."
+    doc: "Face PF: 'face found' when the summed unnormalised weight reaches this (scale with the particle count). Calibrated with the skin model on simulated users of light to dark skin: about 0.8-8 looking back, below 0.2 from behind."
+    live: false
+  face_skin_hue_deg:
+    type: double
+    default: 25.0
+    unit: "deg"
+    min: 0.0
+    max: 360.0
+    doc: "Face PF skin model (the paper's knowledge-based face colour): mean HSV hue of human skin (0 = red). Default: the centre of 0-50 deg, the skin hue range of Sobottka and Pitas (1998), which holds across skin tones."
+    live: false
+  face_skin_hue_sigma_deg:
+    type: double
+    default: 12.5
+    unit: "deg"
+    min: 2.0
+    max: 90.0
+    doc: "Face PF skin model: std of the skin hue (default: the 0-50 deg range as +-2 sigma)."
+    live: false
+  face_skin_saturation:
+    type: double
+    default: 0.455
+    unit: "1"
+    min: 0.0
+    max: 1.0
+    doc: "Face PF skin model: mean HSV saturation (0..1) of skin; default the centre of 0.23-0.68 (Sobottka and Pitas 1998)."
+    live: false
+  face_skin_saturation_sigma:
+    type: double
+    default: 0.15
+    unit: "1"
+    min: 0.02
+    max: 1.0
+    doc: "Face PF skin model: std of the skin saturation (default: 0.23-0.68 as +-1.5 sigma; light and dark skin are both common)."
+    live: false
+  face_skin_value:
+    type: double
+    default: 0.45
+    unit: "1"
+    min: 0.0
+    max: 1.0
+    doc: "Face PF skin model: mean HSV value (brightness, 0..1) of a face under indoor light."
+    live: false
+  face_skin_value_sigma:
+    type: double
+    default: 0.25
+    unit: "1"
+    min: 0.02
+    max: 1.0
+    doc: "Face PF skin model: std of the brightness (shadowed to lit skin)."
     live: false
   gesture_user_min_x:
     type: double

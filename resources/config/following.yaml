@@ -145,6 +145,20 @@ following:
       min: 0.05
       max: 5.0
       doc: Forward acceleration limit.
+    max_linear_decel:
+      type: double
+      default: 2.0
+      unit: m/s^2
+      min: 0.05
+      max: 8.0
+      doc: Braking limit (forward speed falling), larger than max_linear_accel as robots brake harder than they speed up; the laser safety stop is not bound by it.
+    min_distance:
+      type: double
+      default: 1.5
+      unit: m
+      min: 0.3
+      max: 5.0
+      doc: "Distance to the user the robot must be able to stop short of: the forward speed is capped at sqrt(u^2 + 2 max_linear_decel (d - min_distance)), u the user's speed away from the robot, d the distance to the user, so a user who stops is not run into."
     max_angular_accel:
       type: double
       default: 2.5
@@ -216,3 +230,17 @@ following:
       min: 1.0
       max: 300.0
       doc: Longest drive towards the last position seen.
+    goal_clearance:
+      type: double
+      default: 0.35
+      unit: m
+      min: 0.0
+      max: 2.0
+      doc: The search drives to the newest position the user was seen at with no laser return closer than this (the base's radius and a margin); newer positions at a wall end or door jamb, where a sliding track left them, are skipped.
+    blocked_timeout:
+      type: double
+      default: 2.0
+      unit: s
+      min: 0.1
+      max: 60.0
+      doc: The drive towards the last position seen gives up and turns to look when the laser safety check has stopped it for this long (a person or a door jamb in the way).

@@ -63,6 +63,14 @@ people:
       min: 0.0
       max: 1.0
       doc: Fraction of forest trees that must vote leg for a cluster to be a leg.
+    maintain_probability:
+      type: double
+      default: 0.1
+      unit: "1"
+      min: 0.0
+      max: 1.0
+      doc: A cluster scored from this up to min_probability is a weak leg; it may keep a confirmed track alive (a person standing close in front of furniture scores low) but never starts one. Set it to min_probability or above to switch weak legs off.
+      live: false
     max_leg_width:
       type: double
       default: 0.6
@@ -155,3 +163,19 @@ people:
       min: 0.0
       max: 2.0
       doc: An unassigned detection closer than this to a track updated in the same scan does not start a new track (it is the same person's other leg).
+    weak_max_duration:
+      type: double
+      default: 30.0
+      unit: s
+      min: 0.1
+      max: 600.0
+      doc: A confirmed track that only weak legs (people.detector.maintain_probability) have updated for longer than this is dropped, so a track cannot live on leg-like clutter.
+  camera_support:
+    radius:
+      type: double
+      default: 0.35
+      unit: m
+      min: 0.0
+      max: 1.0
+      doc: A weak leg (between people.detector.maintain_probability and min_probability) this close to where the camera sees a person that no laser track carries counts as a person detection and can start a track (a person standing still with the feet together is one merged cluster that the classifier scores low); 0 turns the camera support off.
+      live: false

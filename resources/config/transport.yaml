@@ -45,3 +45,27 @@ transport:
     max: 67108864
     doc: Largest request frame accepted on the command socket; larger ones close the peer.
     live: false
+  heartbeat_period:
+    type: double
+    default: 0.1
+    unit: s
+    min: 0.01
+    max: 1.0
+    doc: "Remote console: wall time between heartbeats that keep its motion lease (well below lease_timeout)."
+    live: false
+  link_timeout:
+    type: double
+    default: 1.0
+    unit: s
+    min: 0.1
+    max: 30.0
+    doc: "Remote console: wall time without telemetry after which the link counts as lost (views freeze, commands off)."
+    live: false
+  connect_timeout:
+    type: double
+    default: 3.0
+    unit: s
+    min: 0.1
+    max: 60.0
+    doc: "Remote console: wall time to wait for the backend's answer to the first request (describe) when connecting."
+    live: false

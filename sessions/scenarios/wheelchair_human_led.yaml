@@ -8,9 +8,11 @@ description: >
   user looks back (go backward), raises a hand (stop) and points right (turn
   right). Gesture times assume the escort's default pushing speed of
   0.25 m/s (0.15 m/s backward): the rough patch stops the robot at about
-  19 s, the box at about 54 s.
+  19 s, the box at about 54 s. The run ends 3 s into the right turn: turning
+  on in place would swing the chair's corridor onto the right wall (2 m
+  away), where the visual obstacle check stops it, as it should.
 seed: 21
-duration: 76
+duration: 72
 robot:
   type: humanoid_wheelchair
   pose: [0.0, 0.0, 0]

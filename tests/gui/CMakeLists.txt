@@ -5,6 +5,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
 attendant_test(test_console
   SOURCES
     console_e2e_test.cpp
+    console_remote_test.cpp
     parameter_adapter_test.cpp
     scene_adapter_test.cpp
     session_review_test.cpp

@@ -55,6 +55,27 @@ TEST(ConsoleAppTest, UsageErrorsExitWithCode2AndAMessage) {
   EXPECT_EQ(lone.exit_code, 2) << lone.output.toStdString();
 }
 
+TEST(ConsoleAppTest, ConnectErrorsNameTheProblem) {
+  const ConsoleRun both = runConsole(
+      {"--connect", "tcp://127.0.0.1:7400", "--scenario", "sessions/scenarios/default.yaml"},
+      20000);
+  EXPECT_EQ(both.exit_code, 2) << both.output.toStdString();
+  EXPECT_TRUE(both.output.contains("--scenario")) << both.output.toStdString();
+  const ConsoleRun lone_keys = runConsole({"--keys", "."}, 20000);
+  EXPECT_EQ(lone_keys.exit_code, 2) << lone_keys.output.toStdString();
+  const ConsoleRun scheme = runConsole({"--connect", "udp://127.0.0.1:7400"}, 20000);
+  EXPECT_EQ(scheme.exit_code, 2) << scheme.output.toStdString();
+  EXPECT_TRUE(scheme.output.contains("--connect")) << scheme.output.toStdString();
+  const ConsoleRun no_keys =
+      runConsole({"--connect", "tcp://127.0.0.1:7400", "--keys", "README.md"}, 20000);
+  EXPECT_EQ(no_keys.exit_code, 2) << no_keys.output.toStdString();
+  // Nothing listens on the discard port: the console says so and exits 1.
+  const ConsoleRun silent = runConsole({"--connect", "tcp://127.0.0.1:9"}, 30000);
+  EXPECT_EQ(silent.exit_code, 1) << silent.output.toStdString();
+  EXPECT_TRUE(silent.output.contains("no answer from a backend at tcp://127.0.0.1:9"))
+      << silent.output.toStdString();
+}
+
 TEST(ConsoleAppTest, ScreenshotAfterSimulatedSecondsIsSavedAndNotUniform) {
   QDir().mkpath(ATTENDANT_SCREENSHOT_DIR);
   const QString path = QString(ATTENDANT_SCREENSHOT_DIR) + "/console.png";

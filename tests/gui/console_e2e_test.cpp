@@ -4,13 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QPixmap>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTest>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "backend/runtime/backend.h"
 #include "gui/console_app.h"
@@ -22,6 +27,7 @@
 #include "widgets/behavior_view.h"
 #include "widgets/camera_view.h"
 #include "widgets/command_pad.h"
+#include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
 #include "widgets/parameter_panel.h"
@@ -32,11 +38,16 @@ namespace {
 
 class ConsoleTest : public ::testing::Test {
  protected:
-  void open(const std::string& scenario) {
+  // `settings`: "key=value" assignments on the config, as --set gives them.
+  void open(const std::string& scenario, const std::vector<std::string>& settings = {}) {
     attendant::testing::qtTestApp();
     applyConsoleTheme();
     BackendOptions options;
     options.scenario_path = attendant::testing::sourceDir() + "/sessions/scenarios/" + scenario;
+    for (const std::string& setting : settings) {
+      const Status applied = options.config.applyAssignment(setting);
+      ASSERT_TRUE(applied.isOk()) << applied.message();
+    }
     auto created = Backend::create(std::move(options));
     ASSERT_TRUE(created.isOk()) << created.status().message();
     backend_ = std::move(created.value());
@@ -50,6 +61,11 @@ class ConsoleTest : public ::testing::Test {
                                           std::lock_guard<std::mutex> lock(mutex_);
                                           last_velocity_ = v;
                                         });
+    enrollment_sub_ = backend_->subscribe(
+        topics::kEnrollmentStatus, [this](const std::shared_ptr<const msg::EnrollmentStatus>& s) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          last_enrollment_ = s;
+        });
     window_ = std::make_unique<MainWindow>();
     controller_ = std::make_unique<ConsoleController>(*backend_, *window_, "test");
     window_->show();
@@ -59,6 +75,7 @@ class ConsoleTest : public ::testing::Test {
     window_.reset();
     states_sub_.reset();
     velocity_sub_.reset();
+    enrollment_sub_.reset();
     backend_.reset();
   }
   // Simulated seconds, then one console refresh.
@@ -99,10 +116,12 @@ class ConsoleTest : public ::testing::Test {
   std::unique_ptr<ConsoleController> controller_;
   Subscription states_sub_;
   Subscription velocity_sub_;
+  Subscription enrollment_sub_;
   std::mutex mutex_;
   std::shared_ptr<const msg::BehaviorState> last_state_;
   std::vector<std::string> state_history_;
   std::shared_ptr<const msg::BaseVelocity> last_velocity_;
+  std::shared_ptr<const msg::EnrollmentStatus> last_enrollment_;
 };
 
 TEST_F(ConsoleTest, GoForwardThenEmergencyStopOnTheWheelchairScenario) {
@@ -115,6 +134,9 @@ TEST_F(ConsoleTest, GoForwardThenEmergencyStopOnTheWheelchairScenario) {
   ASSERT_TRUE(pad->button("GO_FORWARD")->isEnabled());
   EXPECT_FALSE(pad->button("HAND_OVER")->isEnabled());
   EXPECT_FALSE(pad->button("FOLLOW_ME")->isEnabled());  // an escort robot does not follow
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("recognitionDock")->isHidden());
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("enrollmentDock")->isHidden());
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("attitudeDock")->isVisible());
 
   QTest::mouseClick(pad->button("GO_FORWARD"), Qt::LeftButton);
   // The scenario's user points forward at 2 s (the gesture path issues
@@ -194,6 +216,11 @@ TEST_F(ConsoleTest, FollowMeOnTheFollowingScenario) {
   }
   widgets::CommandPad* pad = window_->commandPad();
   ASSERT_TRUE(pad->button("FOLLOW_ME")->isEnabled()) << state->state;
+  // The base robot has no attitude monitor or gait: their views are hidden.
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("attitudeDock")->isHidden());
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("gaitDock")->isHidden());
+  EXPECT_TRUE(window_->findChild<QDockWidget*>("recognitionDock")->isVisible());
+  EXPECT_FALSE(window_->findChild<QDockWidget*>("enrollmentDock")->isHidden());  // tabbed behind
   const std::string before = state->state;
   QTest::mouseClick(pad->button("FOLLOW_ME"), Qt::LeftButton);
   runFor(1.0);
@@ -206,6 +233,66 @@ TEST_F(ConsoleTest, FollowMeOnTheFollowingScenario) {
   runFor(0.3);
   ASSERT_NE(backendVelocity(), nullptr);
   EXPECT_DOUBLE_EQ(backendVelocity()->linear, 0.0);
+}
+
+TEST_F(ConsoleTest, EnrollsThePersonInFrontOfTheCameraFromThePanel) {
+  ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
+  const std::string store = attendant::testing::scratchDir("console_enrollment") + "/users.db";
+  open("follow_short.yaml", {"enrollment.store_path=" + store, "enrollment.capture_frames=30"});
+  runFor(0.5);
+  raiseDock("enrollmentDock");
+  widgets::EnrollmentPanel* panel = window_->enrollmentPanel();
+  ASSERT_TRUE(panel->isVisible());
+  EXPECT_FALSE(panel->startButton()->isEnabled());
+  QTest::keyClicks(panel->nameEdit(), "carol");
+  EXPECT_FALSE(panel->startButton()->isEnabled()) << "no consent yet";
+  QTest::mouseClick(panel->consentBox(), Qt::LeftButton);
+  ASSERT_TRUE(panel->startButton()->isEnabled());
+  QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+
+  // Step in camera frames, refreshing the console after each, so the panel
+  // sees the capture as an operator would.
+  bool saw_capturing = false;
+  const Stamp until = backend_->now() + Duration::seconds(8.0);
+  while (backend_->now() < until && panel->state() != widgets::EnrollmentProgress::State::kDone &&
+         panel->state() != widgets::EnrollmentProgress::State::kFailed) {
+    runFor(0.1);
+    if (panel->state() == widgets::EnrollmentProgress::State::kCapturing) {
+      saw_capturing = true;
+      EXPECT_FALSE(panel->startButton()->isEnabled());
+      EXPECT_TRUE(panel->cancelButton()->isEnabled());
+    }
+  }
+  EXPECT_TRUE(saw_capturing);
+  ASSERT_EQ(panel->state(), widgets::EnrollmentProgress::State::kDone)
+      << panel->stateText().toStdString() << ": " << panel->resultText().toStdString();
+  EXPECT_TRUE(panel->stateText().contains("carol"));
+  EXPECT_EQ(panel->progressBar()->value(), 30);
+  EXPECT_EQ(panel->progressBar()->maximum(), 30);
+  const QString reply = panel->replyText();
+  EXPECT_TRUE(reply.contains("ENROLL_START")) << reply.toStdString();
+  EXPECT_TRUE(reply.contains("accepted")) << reply.toStdString();
+  // The panel shows what the backend reported last.
+  std::shared_ptr<const msg::EnrollmentStatus> status;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status = last_enrollment_;
+  }
+  ASSERT_NE(status, nullptr);
+  ASSERT_EQ(status->state, msg::EnrollmentStatus::State::kDone);
+  EXPECT_GT(status->skeleton_samples, 15) << status->detail;
+  EXPECT_GT(status->user_id, 0);
+  const QString feedback = panel->feedbackText();
+  EXPECT_TRUE(feedback.contains(QString("face samples %1, skeleton samples %2")
+                                    .arg(status->face_samples)
+                                    .arg(status->skeleton_samples)))
+      << feedback.toStdString();
+  const QString result = panel->resultText();
+  EXPECT_TRUE(result.contains(QString("stored as user %1").arg(status->user_id)))
+      << result.toStdString();
+  EXPECT_TRUE(result.contains("upper body FAR")) << result.toStdString();
+  EXPECT_FALSE(panel->startButton()->isEnabled()) << "the consent was used up";
+  saveScreenshot(panel, "enrollment");
 }
 
 TEST_F(ConsoleTest, ResetLayoutShowsClosedDocksAgain) {

@@ -8,6 +8,7 @@ attendant_test(test_widgets
     camera_view_test.cpp
     command_pad_test.cpp
     depth_colormap_test.cpp
+    enrollment_panel_test.cpp
     event_log_view_test.cpp
     parameter_panel_test.cpp
     time_series_plot_test.cpp

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 
+#include "backend/apps/cli_exit.h"
 #include "backend/io/session/csv_export.h"
 #include "backend/io/session/mcap_reader.h"
 #include "backend/io/session/session_diff.h"
@@ -17,21 +18,15 @@
 namespace attendant {
 namespace {
 
-constexpr int kExitOk = 0;
+using apps::kExitInternal;
+using apps::kExitOk;
+using apps::kExitUsage;
+
 constexpr int kExitDiffer = 1;
-constexpr int kExitUsage = 2;
-constexpr int kExitInternal = 3;
 
 constexpr char kProgram[] = "attendant-session";
 
-// Bad files and arguments are the user's to fix (2); anything else is ours (3).
-int fail(const Status& status) {
-  std::cerr << kProgram << ": " << status.message() << "\n";
-  const StatusCode code = status.code();
-  const bool input = code == StatusCode::kInvalidArgument || code == StatusCode::kNotFound ||
-                     code == StatusCode::kDataLoss || code == StatusCode::kFailedPrecondition;
-  return input ? kExitUsage : kExitInternal;
-}
+int fail(const Status& status) { return apps::reportFailure(kProgram, status); }
 
 Result<std::unique_ptr<mcap::McapReader>> openSession(const std::string& path) {
   auto reader = mcap::McapReader::open(path);

@@ -118,6 +118,8 @@ EscortStateMachine::Outcome EscortStateMachine::handleCommand(msg::CommandKind k
                               kind == ::attendant::Command_Kind_STOP_FOLLOWING ||
                               kind == ::attendant::Command_Kind_SEARCH
                           ? " (a following instruction; this robot escorts a wheelchair)"
+                      : msg::isEnrollmentCommand(kind)
+                          ? " (enrollment belongs to the following robot's recognition)"
                           : "");
     return outcome;
   }

@@ -4,5 +4,6 @@ attendant_module(attendant_control_following
     user_identity.cpp
     follow_controller.cpp
     following_stage.cpp
+    follow_metrics.cpp
   DEPENDS
     attendant_runtime_base)

@@ -7,12 +7,16 @@
 // of cutting across. Forward speed is impedance-like: proportional to how
 // much farther than follow_distance the user is (straight-line), plus a
 // share of the user's own speed, zero when closer (stop and wait), reduced
-// when the target is off to the side, and limited in speed and
-// acceleration. A laser check of the corridor ahead slows down and stops
-// before walls and people, whatever the command.
+// when the target is off to the side, and limited in speed, acceleration
+// and braking. While following, the speed is also capped so the robot can
+// always brake to stand min_distance short of a user who brakes as hard:
+// v <= sqrt(u^2 + 2 max_linear_decel (d - min_distance)), u the user's speed
+// away from the robot, d the straight-line distance. A laser check of the corridor ahead slows down
+// and stops before walls and people, whatever the command.
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -31,6 +35,8 @@ struct FollowControllerOptions {
   double max_linear = 1.1;           // m/s
   double max_angular = 1.4;          // rad/s
   double max_linear_accel = 0.9;     // m/s^2
+  double max_linear_decel = 2.0;     // m/s^2, braking (the safety stop is not bound by it)
+  double min_distance = 1.5;         // m, the stopping-distance cap keeps the robot this far
   double max_angular_accel = 2.5;    // rad/s^2
   double stop_distance = 0.45;       // m
   double slow_distance = 1.0;        // m
@@ -53,6 +59,7 @@ struct FollowOutput {
   double heading_error = 0.0;    // rad, bearing of the steering point, base frame
   Eigen::Vector2d steer_point = Eigen::Vector2d::Zero();  // odom
   double safety_scale = 1.0;
+  double speed_cap = std::numeric_limits<double>::infinity();  // m/s, stopping-distance cap
 };
 
 // Not thread-safe.
@@ -65,6 +72,13 @@ class FollowController {
   void clearTrail() { trail_.clear(); }
   bool hasTrail() const { return !trail_.empty(); }
   const Eigen::Vector2d& lastTrailPoint() const { return trail_.back(); }
+  // Drops trail points from the newest end while a laser return (`scan`,
+  // taken at `robot`, odom) is within `clearance` of them (m), keeping at
+  // least one: a track that slid onto a wall end or a door jamb as the user
+  // went out of sight leaves positions in or at the wall that the base
+  // cannot reach. Returns how many were dropped.
+  std::size_t trimTrailToClearance(const Pose2D& robot, const msg::LaserScan* scan,
+                                   double clearance);
 
   // Follows the trail to its end. `keep_distance` = follow_distance when
   // following the user, ~0 when driving to a goal. `user_speed` along the

@@ -34,6 +34,7 @@ FollowTransition FollowStateMachine::go(K to, double t, std::string reason, std:
   state_started_ = t;
   phase_ = to == K::kSearching ? SearchPhase::kDrive : SearchPhase::kNone;
   phase_started_ = t;
+  blocked_since_ = -1.0;
   return transition;
 }
 
@@ -136,8 +137,16 @@ std::optional<FollowTransition> FollowStateMachine::update(const FollowInputs& i
       if (inputs.user_bound) {
         return go(K::kFollowing, t, "user reacquired", "found you", "user_reacquired");
       }
+      if (phase_ == SearchPhase::kDrive) {
+        if (!inputs.drive_blocked) {
+          blocked_since_ = -1.0;
+        } else if (blocked_since_ < 0.0) {
+          blocked_since_ = t;
+        }
+      }
       if (phase_ == SearchPhase::kDrive &&
-          (inputs.goal_reached || t - phase_started_ >= options_.drive_timeout)) {
+          (inputs.goal_reached || t - phase_started_ >= options_.drive_timeout ||
+           (blocked_since_ >= 0.0 && t - blocked_since_ >= options_.blocked_timeout))) {
         phase_ = SearchPhase::kTurn;
         phase_started_ = t;
       } else if (phase_ == SearchPhase::kTurn && inputs.turned >= options_.turn_angle) {

@@ -3,7 +3,8 @@
 //
 //   IDLE --FOLLOW_ME--> TRACKING --user recognised--> FOLLOWING
 //   FOLLOWING --user lost by laser and camera--> LOST --pause--> SEARCHING
-//   SEARCHING: drive to the last position seen, turn on the spot, wait;
+//   SEARCHING: drive to the last position seen (or until stopped by the
+//              safety check for blocked_timeout), turn on the spot, wait;
 //              user recognised again --> FOLLOWING ("found you");
 //              nobody verified after the wait --> TRACKING
 //   STOP_FOLLOWING, STOP, EMERGENCY_STOP --> IDLE;  SEARCH --> SEARCHING
@@ -42,10 +43,11 @@ struct FollowCommandOutcome {
 };
 
 struct FollowSearchOptions {
-  double lost_pause = 0.5;      // s
-  double turn_angle = 6.283;    // rad
-  double wait = 10.0;           // s
-  double drive_timeout = 20.0;  // s
+  double lost_pause = 0.5;       // s
+  double turn_angle = 6.283;     // rad
+  double wait = 10.0;            // s
+  double drive_timeout = 20.0;   // s
+  double blocked_timeout = 2.0;  // s the safety check may stop the drive before it turns
 };
 
 // What the stage observed this step.
@@ -55,6 +57,7 @@ struct FollowInputs {
   bool has_last_seen = false;  // the user was seen at some point
   bool goal_reached = false;   // searching: at the last position seen
   double turned = 0.0;         // rad, turned since the turn phase began
+  bool drive_blocked = false;  // searching: the safety check stops the drive
 };
 
 // Not thread-safe.
@@ -84,6 +87,7 @@ class FollowStateMachine {
   std::string reason_ = "started";
   double state_started_ = 0.0;
   double phase_started_ = 0.0;
+  double blocked_since_ = -1.0;  // s, start of the current safety stop in the drive; -1 none
 };
 
 }  // namespace attendant::control

@@ -3,6 +3,12 @@
 #include <cmath>
 
 namespace attendant::control {
+namespace {
+
+// Safety scale (1) below which the search's drive counts as blocked.
+constexpr double kBlockedSafetyScale = 0.1;
+
+}  // namespace
 
 FollowingOptions FollowingOptions::fromConfig(const Config& config) {
   FollowingOptions o;
@@ -12,8 +18,10 @@ FollowingOptions FollowingOptions::fromConfig(const Config& config) {
   o.search.turn_angle = config.getDouble("following.search.turn_angle");
   o.search.wait = config.getDouble("following.search.wait");
   o.search.drive_timeout = config.getDouble("following.search.drive_timeout");
+  o.search.blocked_timeout = config.getDouble("following.search.blocked_timeout");
   o.goal_tolerance = config.getDouble("following.search.goal_tolerance");
   o.search_turn_rate = config.getDouble("following.search.turn_rate");
+  o.goal_clearance = config.getDouble("following.search.goal_clearance");
   return o;
 }
 
@@ -45,6 +53,7 @@ FollowInputs FollowingStage::inputs(Stamp now) const {
     in.goal_reached = (robot_.position() - *last_seen_).norm() <= options_.goal_tolerance;
   }
   in.turned = turned_;
+  in.drive_blocked = drive_blocked_;
   return in;
 }
 
@@ -65,6 +74,13 @@ void FollowingStage::publishBehaviorState(Stamp now) {
 void FollowingStage::onEnter(const FollowTransition& transition) {
   if (transition.to == FollowStateKind::kSearching) {
     turned_ = 0.0;
+    drive_blocked_ = false;
+    // Drive to the newest position seen that the base fits at, not into the
+    // wall end a sliding track left behind.
+    if (controller_.hasTrail() && has_odometry_) {
+      controller_.trimTrailToClearance(robot_, latest_scan_.get(), options_.goal_clearance);
+      last_seen_ = controller_.lastTrailPoint();
+    }
     last_phase_ = SearchPhase::kDrive;
   }
 }
@@ -133,6 +149,8 @@ void FollowingStage::update(Stamp now) {
 
   if (!state_published_) publishBehaviorState(now);
   for (const auto& command : commands_->drain()) {
+    // The recognition stage answers these (exactly one reply per command).
+    if (msg::isEnrollmentCommand(command->kind)) continue;
     const auto outcome = machine_.handleCommand(command->kind, inputs(now));
     bus_->publish(topics::kCommandReply,
                   msg::CommandReply{command->id, outcome.accepted, outcome.reason,
@@ -175,6 +193,9 @@ void FollowingStage::update(Stamp now) {
     case FollowStateKind::kSearching:
       if (machine_.searchPhase() == SearchPhase::kDrive) {
         const FollowOutput out = controller_.track(robot_, 0.0, 0.0, latest_scan_.get(), dt);
+        // Blocked: stopped, or crawling in the last tenth of the slow-down
+        // band (a wall end ahead that the goal lies next to).
+        drive_blocked_ = out.safety_scale < kBlockedSafetyScale;
         command = out.command;
         state.heading_error = out.heading_error;
         state.goal_x = out.steer_point.x();

@@ -1,9 +1,9 @@
 // The following behaviour in the pipeline (seed 001): binds the user's id
 // to a laser track from the recognition results, runs the re-tracking state
-// machine, answers every /command with a /command_reply, and drives the base
-// (/cmd_vel) with the follow controller. Publishes /following/state,
-// /behavior/state, /speech ("target lost", "found you", ...) and /events
-// (target_lost, search_started, user_reacquired, state).
+// machine, answers every /command but ENROLL_* (the recognition stage's)
+// with a /command_reply, and drives the base (/cmd_vel) with the follow
+// controller. Publishes /following/state, /behavior/state, /speech ("target
+// lost", "found you", ...) and /events (target_lost, search_started, user_reacquired, state).
 #pragma once
 
 #include <optional>
@@ -21,6 +21,7 @@ struct FollowingOptions {
   UserIdentityOptions identity;
   double goal_tolerance = 0.6;    // m
   double search_turn_rate = 0.7;  // rad/s
+  double goal_clearance = 0.35;   // m, laser returns at least this far from the search goal
 
   static FollowingOptions fromConfig(const Config& config);
 };
@@ -59,6 +60,7 @@ class FollowingStage final : public Stage {
   std::optional<Eigen::Vector2d> last_seen_;
   std::uint32_t bound_track_ = 0;
   double turned_ = 0.0;
+  bool drive_blocked_ = false;  // the last search drive step was stopped by the safety check
   double turn_direction_ = 1.0;
   SearchPhase last_phase_ = SearchPhase::kNone;
   std::optional<Stamp> last_update_;

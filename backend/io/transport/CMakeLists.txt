@@ -15,5 +15,6 @@ attendant_module(attendant_io_transport
     remote_server.cpp
     remote_client.cpp
     remote_operation.cpp
+    remote_source.cpp
   DEPENDS
     attendant_runtime cppzmq Threads::Threads)

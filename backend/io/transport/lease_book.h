@@ -9,8 +9,16 @@
 #include <string>
 
 #include "backend/core/time.h"
+#include "backend/msgs/operation_msgs.h"
 
 namespace attendant::io {
+
+// Commands that can move the robot need the lease; stopping never does,
+// nor does enrolling or deleting a user (the robot does not move for it).
+inline bool isMotionCommand(msg::CommandKind kind) {
+  return kind != Command_Kind_STOP && kind != Command_Kind_EMERGENCY_STOP &&
+         !msg::isEnrollmentCommand(kind);
+}
 
 // Thread-safe. All stamps are backend (simulated) time.
 class LeaseBook {

@@ -14,10 +14,6 @@ constexpr const char* kReplyTopic = "/remote/reply";
 constexpr const char* kZapDomain = "attendant";
 constexpr int kPollMs = 5;
 
-bool isMotion(msg::CommandKind kind) {
-  return kind != Command_Kind_STOP && kind != Command_Kind_EMERGENCY_STOP;
-}
-
 std::string hex(const std::string& bytes) {
   static const char* kDigits = "0123456789abcdef";
   std::string out;
@@ -271,11 +267,29 @@ void RemoteServer::handleRequest(const Peer& peer, const RemoteRequest& request)
     case RemoteRequest::kCommand:
       handleCommand(peer, request);
       return;
+    case RemoteRequest::kDescribe:
+      describe(out.mutable_description());
+      out.set_ok(true);
+      out.set_lease_held(leases_->holds(peer.client_id, backend_.now()));
+      reply(peer, out);
+      return;
     case RemoteRequest::BODY_NOT_SET:
       break;
   }
   replyError(peer, request.correlation_id(),
-             "unknown request: expected a command, heartbeat or parameter body", &unknown_request_);
+             "unknown request: expected a command, heartbeat, parameter or describe body",
+             &unknown_request_);
+}
+
+void RemoteServer::describe(BackendDescription* out) const {
+  const SourceInfo info = backend_.sourceInfo();
+  out->set_source_kind(info.kind);
+  out->set_source_description(info.description);
+  out->set_behavior(info.behavior);
+  out->set_now_ns(backend_.now().ns());
+  out->set_tick_ns(backend_.tick().ns());
+  out->set_config_yaml(backend_.config().toYaml());
+  out->set_seed(backend_.seed());
 }
 
 void RemoteServer::handleCommand(const Peer& peer, const RemoteRequest& request) {
@@ -288,7 +302,7 @@ void RemoteServer::handleCommand(const Peer& peer, const RemoteRequest& request)
   }
   const std::string label = consoleLabel(peer);
   const Stamp now = backend_.now();
-  if (isMotion(kind) && !leases_->holds(peer.client_id, now)) {
+  if (isMotionCommand(kind) && !leases_->holds(peer.client_id, now)) {
     const std::string reason =
         "command " + msg::commandKindName(kind) + " from console '" + label +
         "' refused: motion needs the motion lease (now " +
@@ -304,7 +318,8 @@ void RemoteServer::handleCommand(const Peer& peer, const RemoteRequest& request)
     replyError(peer, request.correlation_id(), reason, &commands_refused_);
     return;
   }
-  const std::uint64_t id = backend_.sendCommand(kind, Command_Source_REMOTE, label);
+  const std::uint64_t id =
+      backend_.sendCommand(kind, Command_Source_REMOTE, label, request.command().argument());
   pending_[id] = Pending{
       peer, request.correlation_id(),
       std::chrono::steady_clock::now() + std::chrono::nanoseconds(options_.reply_timeout.ns())};

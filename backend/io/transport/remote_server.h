@@ -22,6 +22,7 @@
 #include "backend/runtime/backend.h"
 
 namespace attendant {
+class BackendDescription;
 class RemoteRequest;
 class RemoteReply;
 }  // namespace attendant
@@ -94,6 +95,7 @@ class RemoteServer {
   void readRequest();
   void handleRequest(const Peer& peer, const RemoteRequest& request);
   void handleCommand(const Peer& peer, const RemoteRequest& request);
+  void describe(BackendDescription* out) const;
   void completeReplies();
   void reply(const Peer& peer, const RemoteReply& reply);
   void replyError(const Peer& peer, std::uint64_t correlation_id, const std::string& error,

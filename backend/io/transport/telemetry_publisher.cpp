@@ -4,6 +4,11 @@
 #include "backend/msgs/schema_version.h"
 
 namespace attendant::io {
+namespace {
+
+constexpr auto kLatchedPeriod = std::chrono::seconds(1);
+
+}  // namespace
 
 TelemetryPublisher::TelemetryPublisher(zmq::socket_t socket, std::size_t capacity)
     : socket_(std::move(socket)), queue_(capacity) {
@@ -41,11 +46,13 @@ TelemetryStats TelemetryPublisher::stats() const {
 void TelemetryPublisher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    ready_.wait_for(lock, kLatchedPeriod, [this] { return stopping_ || !queue_.empty(); });
     if (stopping_) return;
     const std::vector<TelemetryItem> items = queue_.takeAll();
+    const std::vector<TelemetryItem> latched = queue_.latched();
     lock.unlock();
     for (const TelemetryItem& item : items) send(item);
+    resendLatched(latched);
     lock.lock();
   }
 }
@@ -63,6 +70,16 @@ void TelemetryPublisher::send(const TelemetryItem& item) {
   socket_.send(zmq::buffer(item.info->name), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
   socket_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
   ++sent_;
+  if (isLatchedTopic(*item.info)) latched_sent_[item.info->name] = std::chrono::steady_clock::now();
+}
+
+void TelemetryPublisher::resendLatched(const std::vector<TelemetryItem>& latched) {
+  const auto now = std::chrono::steady_clock::now();
+  for (const TelemetryItem& item : latched) {
+    // Sent again as it was, same sequence number: a repeat, not a new message.
+    const auto last = latched_sent_.find(item.info->name);
+    if (last == latched_sent_.end() || now - last->second >= kLatchedPeriod) send(item);
+  }
 }
 
 }  // namespace attendant::io

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <map>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <zmq.hpp>
 
@@ -21,7 +24,10 @@ struct TelemetryStats {
 
 // offer(), stats() and stop() are thread-safe; offer() never waits for the
 // network. The PUB socket is used only by the publisher's thread. Heavy
-// topics are conflated (see TelemetryQueue).
+// topics are conflated (see TelemetryQueue). Topics published only on change
+// (the behaviour's state) are latched: their last message is sent again every
+// second while nothing newer comes, so a console that connects late learns
+// the current state.
 class TelemetryPublisher {
  public:
   // Takes ownership of a bound PUB socket and starts the thread; `capacity`
@@ -41,6 +47,7 @@ class TelemetryPublisher {
  private:
   void run();
   void send(const TelemetryItem& item);
+  void resendLatched(const std::vector<TelemetryItem>& latched);
 
   zmq::socket_t socket_;
   mutable std::mutex mutex_;
@@ -48,6 +55,8 @@ class TelemetryPublisher {
   TelemetryQueue queue_;
   bool stopping_ = false;
   std::atomic<std::uint64_t> sent_{0};
+  // When each latched topic was last sent; the publisher's thread only.
+  std::map<std::string, std::chrono::steady_clock::time_point> latched_sent_;
   std::thread thread_;
 };
 

@@ -2,8 +2,17 @@
 
 namespace attendant::io {
 
+bool isLatchedTopic(const TopicInfo& info) { return info.name == topics::kBehaviorState.name; }
+
+std::vector<TelemetryItem> TelemetryQueue::latched() const {
+  std::vector<TelemetryItem> items;
+  for (const auto& entry : latched_) items.push_back(entry.second);
+  return items;
+}
+
 void TelemetryQueue::push(const TopicInfo& info, ErasedMessage message, Stamp stamp) {
   TelemetryItem item{&info, std::move(message), stamp, ++sequences_[info.name]};
+  if (isLatchedTopic(info)) latched_[info.name] = item;
   if (info.heavy) {
     auto [it, inserted] = heavy_.try_emplace(info.name, item);
     if (!inserted) {

@@ -53,9 +53,6 @@ class EscortPerceptionStage final : public Stage {
   void update(Stamp now) override;
   void applyConfig(const Config& config) override;
 
-  // The user's face colour (an enrollment's histogram) for the face filter;
-  // until it is given, the default skin model. Call after connect().
-  void setFaceReference(const HsvHistogram& reference) { face_->setReference(reference); }
   // Camera frames processed so far.
   std::uint64_t framesProcessed() const { return frames_; }
 

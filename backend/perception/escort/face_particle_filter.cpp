@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 namespace attendant::perception {
@@ -19,32 +20,51 @@ FaceParticleFilterOptions FaceParticleFilterOptions::fromConfig(const Config& c)
   o.z_min = c.getDouble("escort.face_z_min");
   o.z_max = c.getDouble("escort.face_z_max");
   o.patch_size = c.getDouble("escort.face_patch_size");
+  o.depth_tolerance = c.getDouble("escort.face_depth_tolerance");
   o.respawn_fraction = c.getDouble("escort.face_respawn_fraction");
   o.found_weight_sum = c.getDouble("escort.face_found_weight_sum");
+  o.skin.hue_deg = c.getDouble("escort.face_skin_hue_deg");
+  o.skin.hue_sigma_deg = c.getDouble("escort.face_skin_hue_sigma_deg");
+  o.skin.saturation = c.getDouble("escort.face_skin_saturation");
+  o.skin.saturation_sigma = c.getDouble("escort.face_skin_saturation_sigma");
+  o.skin.value = c.getDouble("escort.face_skin_value");
+  o.skin.value_sigma = c.getDouble("escort.face_skin_value_sigma");
   return o;
 }
 
 FaceParticleFilter::FaceParticleFilter(const FaceParticleFilterOptions& options, Rng rng)
-    : options_(options), rng_(std::move(rng)), reference_(defaultSkinModel()) {
+    : options_(options), rng_(std::move(rng)), reference_(skinHistogram(options.skin)) {
   reset();
 }
 
-HsvHistogram FaceParticleFilter::defaultSkinModel() {
-  // Skin: hue 0..25 (OpenCV half-degrees), saturation 0.2..0.6, a wide
-  // brightness range; smooth bumps so the Bhattacharyya distance is graded.
-  HsvHistogram h;
-  const auto bump = [](double centre, double width, int bin) {
-    const double x = (bin + 0.5 - centre) / width;
-    return static_cast<float>(std::exp(-0.5 * x * x));
+HsvHistogram FaceParticleFilter::skinHistogram(const SkinColorModel& model) {
+  // Each bin gets the Gaussian's mass over it; a circular channel (hue) also
+  // collects the mass that wraps around.
+  const auto fill = [](double centre, double sigma, double range, bool circular,
+                       std::array<float, kFaceHistogramBins>* bins) {
+    const double scale = std::sqrt(2.0) * std::max(sigma, 1e-6 * range);
+    const double width = range / kFaceHistogramBins;
+    const auto cdf = [&](double x) { return 0.5 * std::erf((x - centre) / scale); };
+    for (int b = 0; b < kFaceHistogramBins; ++b) {
+      double mass = 0.0;
+      for (int wrap = circular ? -1 : 0; wrap <= (circular ? 1 : 0); ++wrap) {
+        const double lo = b * width + wrap * range;
+        mass += cdf(lo + width) - cdf(lo);
+      }
+      (*bins)[b] = static_cast<float>(mass);
+    }
   };
-  for (int b = 0; b < kFaceHistogramBins; ++b) {
-    h.channels[0][b] = bump(1.0, 0.8, b);
-    h.channels[1][b] = bump(6.5, 1.5, b);
-    h.channels[2][b] = bump(10.0, 3.0, b);
-  }
+  HsvHistogram h;
+  fill(model.hue_deg, model.hue_sigma_deg, 360.0, true, &h.channels[0]);
+  fill(model.saturation, model.saturation_sigma, 1.0, false, &h.channels[1]);
+  fill(model.value, model.value_sigma, 1.0, false, &h.channels[2]);
   for (auto& channel : h.channels) {
     float sum = 0.0f;
     for (float v : channel) sum += v;
+    if (sum <= 0.0f) {
+      channel.fill(1.0f / kFaceHistogramBins);
+      continue;
+    }
     for (float& v : channel) v /= sum;
   }
   return h;
@@ -104,11 +124,17 @@ void FaceParticleFilter::reset() {
   estimate_ = {};
 }
 
-double FaceParticleFilter::colorLikelihood(const Eigen::Vector3f& p,
+double FaceParticleFilter::colorLikelihood(const Eigen::Vector3f& p, const RgbdImages& images,
                                            const RgbdGeometry& geometry) const {
   Eigen::Vector2f px;
   if (!geometry.project(p, &px)) return 0.0;
   const float depth = geometry.toOptical(p).z();
+  const int pu = static_cast<int>(px.x()), pv = static_cast<int>(px.y());
+  if (pu < 0 || pv < 0 || pu >= images.depth_mm.cols || pv >= images.depth_mm.rows) return 0.0;
+  const std::uint16_t measured_mm = images.depth_mm.at<std::uint16_t>(pv, pu);
+  if (measured_mm > 0 && std::abs(1e-3 * measured_mm - depth) > options_.depth_tolerance) {
+    return 0.0;
+  }
   const int half =
       std::max(2, static_cast<int>(0.5 * options_.patch_size * geometry.intrinsics().fx / depth));
   const cv::Rect patch = cv::Rect(static_cast<int>(px.x()) - half, static_cast<int>(px.y()) - half,
@@ -161,7 +187,7 @@ FaceEstimate FaceParticleFilter::update(const RgbdImages& images, const RgbdGeom
       step = move.norm();
     }
     const double p_pos = inBox(p) ? std::exp(-options_.alpha * step) : 0.0;
-    const double w = p_pos > 0.0 ? p_pos * colorLikelihood(p, geometry) : 0.0;
+    const double w = p_pos > 0.0 ? p_pos * colorLikelihood(p, images, geometry) : 0.0;
     weights_[i] = w;
     total += w;
     mean += w * p.cast<double>();

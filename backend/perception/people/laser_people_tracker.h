@@ -2,7 +2,9 @@
 //
 // Per scan: LegDetector (clusters, features, forest), LegPairer (legs to
 // people), the people moved into the fixed frame (odom or map) with the
-// scan's pose there, then PeopleTracker. The "who is the user" step (the
+// scan's pose there, then PeopleTracker; the weak legs (scored between the
+// maintenance and the detection threshold) go to the tracker unpaired, as
+// positions that can only keep a confirmed track. The "who is the user" step (the
 // skeleton whose fused score passes 0.75, matched to the nearest track)
 // lives with the following behaviour and reads the track ids published here.
 #pragma once
@@ -27,6 +29,12 @@ struct LaserPeopleOptions {
   LegDetectorOptions detector;
   LegPairingOptions pairing;
   PeopleTrackerOptions tracker;
+  // m: a weak leg (below the detection threshold) this close to a position
+  // where the camera sees a person with no laser track becomes a person
+  // detection, so the camera can start a track the laser alone would not:
+  // a person standing still with the feet together is one merged cluster
+  // that the classifier (trained on walking people) scores low.
+  double camera_support_radius = 0.35;
 
   // Every key under people.*.
   static LaserPeopleOptions fromConfig(const Config& config);
@@ -37,6 +45,7 @@ struct PeopleFrame {
   Stamp stamp;
   std::vector<LegDetection> legs;       // scan sensor frame
   std::vector<PersonDetection> people;  // fixed frame
+  std::vector<LegDetection> weak_legs;  // fixed frame (positions moved there)
   std::vector<PersonTrack> tracks;      // fixed frame, after this scan
 };
 
@@ -50,7 +59,10 @@ class LaserPeopleTracker {
   // `frame_in_fixed`: pose of scan.header.frame_id in the fixed frame at
   // scan.header.stamp; the scan's sensor_pose is composed onto it. Scans must
   // come in stamp order (older ones leave the tracks unchanged).
-  const PeopleFrame& process(const msg::LaserScan& scan, const Pose2D& frame_in_fixed);
+  // `camera_people`: fixed-frame positions where the camera sees a person
+  // that no laser track carries (see camera_support_radius).
+  const PeopleFrame& process(const msg::LaserScan& scan, const Pose2D& frame_in_fixed,
+                             const std::vector<Eigen::Vector2d>& camera_people = {});
 
   const PeopleFrame& last() const { return frame_; }
   const LegDetector& detector() const { return detector_; }
@@ -61,9 +73,11 @@ class LaserPeopleTracker {
   LegDetector detector_;
   LegPairer pairer_;
   PeopleTracker tracker_;
+  double camera_support_radius_;
   PeopleFrame frame_;
   std::vector<PersonDetection> people_sensor_;
   std::vector<Eigen::Vector2d> positions_;
+  std::vector<Eigen::Vector2d> weak_positions_;
 };
 
 }  // namespace attendant::perception

@@ -50,6 +50,7 @@ LegDetectorOptions LegDetectorOptions::fromConfig(const Config& config) {
   LegDetectorOptions o;
   o.clustering = ClusteringOptions::fromConfig(config);
   o.min_probability = config.getDouble("people.detector.min_probability");
+  o.maintain_probability = config.getDouble("people.detector.maintain_probability");
   o.max_leg_width = config.getDouble("people.detector.max_leg_width");
   o.model_path = config.getString("people.detector.model_path");
   return o;
@@ -71,8 +72,10 @@ Result<LegDetector> LegDetector::create(const LegDetectorOptions& options) {
   return LegDetector(options, std::move(classifier).value());
 }
 
-void LegDetector::detect(const msg::LaserScan& scan, std::vector<LegDetection>* legs) {
+void LegDetector::detect(const msg::LaserScan& scan, std::vector<LegDetection>* legs,
+                         std::vector<LegDetection>* weak_legs) {
   legs->clear();
+  if (weak_legs != nullptr) weak_legs->clear();
   clusterer_.cluster(scan, &clusters_);
   features_.clear();
   feature_cluster_.clear();
@@ -90,6 +93,8 @@ void LegDetector::detect(const msg::LaserScan& scan, std::vector<LegDetection>* 
     scores_[c] = feature_scores_[k];
     if (feature_scores_[k] >= options_.min_probability) {
       legs->push_back({clusters_[c].centroid, feature_scores_[k], c});
+    } else if (weak_legs != nullptr && feature_scores_[k] >= options_.maintain_probability) {
+      weak_legs->push_back({clusters_[c].centroid, feature_scores_[k], c});
     }
   }
 }

@@ -26,7 +26,10 @@ struct LegDetection {
 struct LegDetectorOptions {
   ClusteringOptions clustering;
   double min_probability = 0.4;  // vote fraction for a cluster to count as a leg
-  double max_leg_width = 0.6;    // m, wider clusters are not scored (walls, furniture)
+  // Vote fraction from which a cluster below min_probability is a weak leg:
+  // it may keep a confirmed track alive but never starts one.
+  double maintain_probability = 0.1;
+  double max_leg_width = 0.6;  // m, wider clusters are not scored (walls, furniture)
   // Path of a model file; empty: the model built into the binary from
   // resources/models/leg_classifier.yml.gz.
   std::string model_path;
@@ -47,8 +50,10 @@ class LegDetector {
   static Result<LegDetector> create(const LegDetectorOptions& options);
 
   // Legs of `scan`, ordered by cluster. Every cluster's score is kept in
-  // scores() (0 for clusters not scored).
-  void detect(const msg::LaserScan& scan, std::vector<LegDetection>* legs);
+  // scores() (0 for clusters not scored). `weak_legs`, when given, receives
+  // the clusters scored in [maintain_probability, min_probability).
+  void detect(const msg::LaserScan& scan, std::vector<LegDetection>* legs,
+              std::vector<LegDetection>* weak_legs = nullptr);
 
   const std::vector<LaserCluster>& clusters() const { return clusters_; }
   const std::vector<double>& scores() const { return scores_; }

@@ -28,6 +28,7 @@ PeopleTrackerOptions PeopleTrackerOptions::fromConfig(const Config& config) {
   o.tentative_max_coast = config.getDouble("people.tracker.tentative_max_coast");
   o.confirmed_max_coast = config.getDouble("people.tracker.confirmed_max_coast");
   o.birth_min_separation = config.getDouble("people.tracker.birth_min_separation");
+  o.weak_max_duration = config.getDouble("people.tracker.weak_max_duration");
   return o;
 }
 
@@ -40,7 +41,8 @@ void PeopleTracker::reset() {
   has_stamp_ = false;
 }
 
-bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& detections) {
+bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& detections,
+                           const std::vector<Eigen::Vector2d>& weak_detections) {
   if (has_stamp_ && stamp < last_stamp_) return false;
   const double dt = has_stamp_ ? (stamp - last_stamp_).toSeconds() : 0.0;
   last_stamp_ = stamp;
@@ -49,6 +51,7 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
   for (PersonTrack& t : tracks_) {
     t.filter.predict(dt, options_.process_noise);
     t.detection_index = -1;
+    t.weak_update = false;
   }
 
   const double sigma_sq = options_.measurement_sigma * options_.measurement_sigma;
@@ -58,19 +61,21 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
   const double max_dist_sq = options_.max_gate_distance * options_.max_gate_distance;
   detection_ids_.assign(n_dets, 0);
 
+  // Gated cost of updating track i with detection z: d^2 + ln det S, or
+  // kInfeasible outside the gates.
+  auto pairCost = [&](const PersonTrack& track, const Eigen::Vector2d& z) {
+    const ConstantVelocityKalman& f = track.filter;
+    const Eigen::Matrix2d s = f.innovationCovariance(r);
+    const Eigen::Vector2d nu = f.innovation(z);
+    const double d_sq = nu.dot(Eigen::LDLT<Eigen::Matrix2d>(s).solve(nu));
+    const bool gated = d_sq <= options_.gate_mahalanobis_sq && nu.squaredNorm() <= max_dist_sq;
+    return gated ? d_sq + std::log(s.determinant()) : kInfeasible;
+  };
+
   if (n_tracks > 0 && n_dets > 0) {
     cost_.resize(n_tracks, n_dets);
     for (int i = 0; i < n_tracks; ++i) {
-      const ConstantVelocityKalman& f = tracks_[i].filter;
-      const Eigen::Matrix2d s = f.innovationCovariance(r);
-      const Eigen::LDLT<Eigen::Matrix2d> s_ldlt(s);
-      const double log_det = std::log(s.determinant());
-      for (int j = 0; j < n_dets; ++j) {
-        const Eigen::Vector2d nu = f.innovation(detections[j]);
-        const double d_sq = nu.dot(s_ldlt.solve(nu));
-        const bool gated = d_sq <= options_.gate_mahalanobis_sq && nu.squaredNorm() <= max_dist_sq;
-        cost_(i, j) = gated ? d_sq + log_det : kInfeasible;
-      }
+      for (int j = 0; j < n_dets; ++j) cost_(i, j) = pairCost(tracks_[i], detections[j]);
     }
     solver_.solve(cost_, &assignment_);
     for (int i = 0; i < n_tracks; ++i) {
@@ -80,9 +85,45 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
       t.filter.update(detections[j], r);
       t.detection_index = j;
       t.last_seen = stamp;
+      t.last_strong = stamp;
       ++t.hits;
       if (t.hits >= options_.confirm_hits) t.confirmed = true;
       detection_ids_[j] = t.id;
+    }
+  }
+
+  // Second stage: weak detections for the confirmed tracks left over, except
+  // those near a track the first stage updated (that person's other leg).
+  const double sep_sq = options_.birth_min_separation * options_.birth_min_separation;
+  weak_tracks_.clear();
+  weak_dets_.clear();
+  for (int i = 0; i < n_tracks; ++i) {
+    if (tracks_[i].confirmed && tracks_[i].coasting()) weak_tracks_.push_back(i);
+  }
+  for (int j = 0; j < static_cast<int>(weak_detections.size()) && !weak_tracks_.empty(); ++j) {
+    const bool taken = std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& t) {
+      return !t.coasting() && (t.position() - weak_detections[j]).squaredNorm() < sep_sq;
+    });
+    if (!taken) weak_dets_.push_back(j);
+  }
+  if (!weak_tracks_.empty() && !weak_dets_.empty()) {
+    const int rows = static_cast<int>(weak_tracks_.size());
+    const int cols = static_cast<int>(weak_dets_.size());
+    cost_.resize(rows, cols);
+    for (int a = 0; a < rows; ++a) {
+      for (int b = 0; b < cols; ++b) {
+        cost_(a, b) = pairCost(tracks_[weak_tracks_[a]], weak_detections[weak_dets_[b]]);
+      }
+    }
+    solver_.solve(cost_, &assignment_);
+    for (int a = 0; a < rows; ++a) {
+      const int b = assignment_[a];
+      if (b < 0 || cost_(a, b) >= kInfeasible) continue;
+      PersonTrack& t = tracks_[weak_tracks_[a]];
+      t.filter.update(weak_detections[weak_dets_[b]], r);
+      t.detection_index = weak_dets_[b];
+      t.weak_update = true;
+      t.last_seen = stamp;
     }
   }
 
@@ -92,7 +133,8 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
                                  const double unseen = (stamp - t.last_seen).toSeconds();
                                  const double limit = t.confirmed ? options_.confirmed_max_coast
                                                                   : options_.tentative_max_coast;
-                                 return unseen > limit;
+                                 const double weak_only = (stamp - t.last_strong).toSeconds();
+                                 return unseen > limit || weak_only > options_.weak_max_duration;
                                }),
                 tracks_.end());
 
@@ -100,7 +142,6 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
   // (or born in it) is that close: then it is a second detection of the same
   // person (two lone legs). Coasting tracks do not block births, so a stale
   // prediction cannot keep a newcomer from being tracked.
-  const double sep_sq = options_.birth_min_separation * options_.birth_min_separation;
   for (int j = 0; j < n_dets; ++j) {
     if (detection_ids_[j] != 0) continue;
     const bool crowded = std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& t) {
@@ -115,6 +156,7 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
     t.confirmed = t.hits >= options_.confirm_hits;
     t.born = stamp;
     t.last_seen = stamp;
+    t.last_strong = stamp;
     t.detection_index = j;
     detection_ids_[j] = t.id;
     tracks_.push_back(t);

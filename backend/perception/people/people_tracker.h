@@ -11,6 +11,18 @@
 // tentative_max_coast, confirmed ones after confirmed_max_coast, so a person
 // hidden for a moment (someone passing between robot and user) keeps the id.
 // Ids start at 1, increase and are never reused.
+//
+// Weak detections (clusters the leg classifier scores below its detection
+// threshold but above a lower maintenance threshold) are associated in a
+// second stage, only with confirmed tracks that no detection updated, and
+// never start tracks (the two-threshold idea of ByteTrack, Zhang et al.
+// 2022). A person standing close in front of furniture is scored low because
+// the jump distances to the furniture are short (the training rooms had
+// people in open space); the weak stage keeps that person's track. A weak
+// detection near a track the first stage updated is that person's other leg
+// and is dropped. A track that only weak detections keep alive dies after
+// weak_max_duration, so a track that slid onto leg-like clutter cannot live
+// on it for ever.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,6 +49,7 @@ struct PeopleTrackerOptions {
   double tentative_max_coast = 0.25;    // s without detection before a tentative track dies
   double confirmed_max_coast = 2.0;     // s without detection before a confirmed track dies
   double birth_min_separation = 0.4;    // m, no new track this close to an updated one
+  double weak_max_duration = 30.0;      // s a confirmed track may live on weak detections alone
 
   // Keys under people.tracker.
   static PeopleTrackerOptions fromConfig(const Config& config);
@@ -48,8 +61,10 @@ struct PersonTrack {
   ConstantVelocityKalman filter;  // fixed frame
   int hits = 0;                   // detections associated so far
   Stamp born;
-  Stamp last_seen;           // stamp of the last associated detection
+  Stamp last_seen;           // stamp of the last associated detection (strong or weak)
+  Stamp last_strong;         // stamp of the last associated strong detection
   int detection_index = -1;  // detection used in the last update, -1 if coasting
+  bool weak_update = false;  // the last update used a weak detection (index into those)
 
   bool coasting() const { return detection_index < 0; }
   Eigen::Vector2d position() const { return filter.position(); }
@@ -61,10 +76,12 @@ class PeopleTracker {
  public:
   explicit PeopleTracker(const PeopleTrackerOptions& options = PeopleTrackerOptions());
 
-  // One step with the person detections (m, fixed frame) measured at `stamp`.
-  // Stamps must not decrease; an update older than the last one is ignored
-  // and returns false.
-  bool update(Stamp stamp, const std::vector<Eigen::Vector2d>& detections);
+  // One step with the person detections (m, fixed frame) measured at `stamp`
+  // and the weak detections that may only maintain confirmed tracks. Stamps
+  // must not decrease; an update older than the last one is ignored and
+  // returns false.
+  bool update(Stamp stamp, const std::vector<Eigen::Vector2d>& detections,
+              const std::vector<Eigen::Vector2d>& weak_detections = {});
 
   // Live tracks in order of creation (ascending id).
   const std::vector<PersonTrack>& tracks() const { return tracks_; }
@@ -89,6 +106,8 @@ class PeopleTracker {
   HungarianSolver solver_;
   Eigen::MatrixXd cost_;
   std::vector<int> assignment_;
+  std::vector<int> weak_tracks_;  // track indices taking part in the weak stage
+  std::vector<int> weak_dets_;    // weak detection indices taking part in it
 };
 
 }  // namespace attendant::perception

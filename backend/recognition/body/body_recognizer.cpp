@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "backend/recognition/body/model_codec.h"
+
 namespace attendant::recognition {
 namespace {
 
@@ -133,6 +135,28 @@ std::optional<double> BodyRecognizer::scoreWindow(
   std::optional<std::vector<double>> f = windowFeatures(frames);
   if (!f) return std::nullopt;
   return similarity(*f);
+}
+
+void BodyRecognizer::write(ModelWriter& out) const {
+  scaler_.write(out);
+  svm_.write(out);
+}
+
+Status BodyRecognizer::read(ModelReader& in) {
+  MinMaxScaler scaler;
+  SvmClassifier svm;
+  if (Status s = scaler.read(in); !s.isOk()) return s;
+  const std::size_t expected =
+      options_.method == BodyMethod::kBaseline ? kBodyFeatureCount : kBodySegmentCount;
+  if (scaler.dimension() != expected) {
+    return dataLoss("stored body-size limits have " + std::to_string(scaler.dimension()) +
+                    " features, the " + bodyMethodName(options_.method) + " method has " +
+                    std::to_string(expected));
+  }
+  if (Status s = svm.read(in); !s.isOk()) return s;
+  scaler_ = std::move(scaler);
+  svm_ = std::move(svm);
+  return Status::ok();
 }
 
 }  // namespace attendant::recognition

@@ -34,6 +34,9 @@
 
 namespace attendant::recognition {
 
+class ModelReader;
+class ModelWriter;
+
 enum class BodyMethod { kBaseline, kImproved };
 
 const char* bodyMethodName(BodyMethod method);
@@ -89,6 +92,12 @@ class BodyRecognizer {
 
   const BodyRecognizerOptions& options() const { return options_; }
   const MinMaxScaler& scaler() const { return scaler_; }
+
+  // The training limits and the SVM (model_codec.h); the options are not
+  // stored, the caller constructs with the ones it trained with.
+  // Precondition for write: trained().
+  void write(ModelWriter& out) const;
+  Status read(ModelReader& in);
 
  private:
   std::optional<std::vector<double>> windowFeatures(

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "backend/recognition/body/model_codec.h"
+
 namespace attendant::recognition {
 
 Status MinMaxScaler::fit(const std::vector<std::vector<double>>& rows) {
@@ -30,6 +32,27 @@ std::vector<double> MinMaxScaler::transform(const std::vector<double>& x) const 
     out[i] = range > 0.0 ? 2.0 * (x[i] - minimum_[i]) / range - 1.0 : 0.0;
   }
   return out;
+}
+
+void MinMaxScaler::write(ModelWriter& out) const {
+  out.doubles(minimum_);
+  out.doubles(maximum_);
+}
+
+Status MinMaxScaler::read(ModelReader& in) {
+  constexpr std::size_t kMaxFeatures = 4096;
+  std::vector<double> lo;
+  std::vector<double> hi;
+  if (!in.doubles(&lo, kMaxFeatures) || !in.doubles(&hi, kMaxFeatures) || lo.empty() ||
+      lo.size() != hi.size()) {
+    return dataLoss("stored min-max limits are corrupt");
+  }
+  for (std::size_t i = 0; i < lo.size(); ++i) {
+    if (hi[i] < lo[i]) return dataLoss("stored min-max limits are corrupt (max < min)");
+  }
+  minimum_ = std::move(lo);
+  maximum_ = std::move(hi);
+  return Status::ok();
 }
 
 }  // namespace attendant::recognition

@@ -11,6 +11,9 @@
 
 namespace attendant::recognition {
 
+class ModelReader;
+class ModelWriter;
+
 // Plain value type; const methods are thread-safe.
 class MinMaxScaler {
  public:
@@ -24,6 +27,12 @@ class MinMaxScaler {
   std::size_t dimension() const { return minimum_.size(); }
   const std::vector<double>& minimum() const { return minimum_; }
   const std::vector<double>& maximum() const { return maximum_; }
+
+  // The stored limits (model_codec.h), exactly: a read scaler transforms
+  // bit for bit as the written one. read() gives dataLoss for data that is
+  // not a scaler (lengths differ, a limit not finite, max < min).
+  void write(ModelWriter& out) const;
+  Status read(ModelReader& in);
 
  private:
   std::vector<double> minimum_;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "backend/recognition/body/model_codec.h"
+
 namespace attendant::recognition {
 namespace {
 
@@ -62,13 +64,27 @@ svm_parameter makeParameter(const SvmParams& params, int target_label[1], double
 
 }  // namespace
 
+// The arrays of a model read from a blob; `model` points into them (libsvm
+// predicts from any svm_model whose fields are filled, however allocated).
+struct LoadedSvm {
+  std::vector<svm_node> nodes;
+  std::vector<svm_node*> sv;
+  std::vector<double> coef;
+  double* coef_rows[1] = {nullptr};
+  double rho[1] = {0.0};
+  int label[2] = {1, -1};
+  int n_sv[2] = {0, 0};
+  svm_model model{};
+};
+
 struct LibsvmModel {
   Problem problem;
-  svm_model* model = nullptr;
+  svm_model* model = nullptr;  // from svm_train, or &loaded->model
+  std::unique_ptr<LoadedSvm> loaded;
   double sign = 1.0;  // libsvm's decision value is for its first label
   std::size_t dim = 0;
   ~LibsvmModel() {
-    if (model != nullptr) svm_free_and_destroy_model(&model);
+    if (model != nullptr && !loaded) svm_free_and_destroy_model(&model);
   }
 
   Status train(const std::vector<std::vector<double>>& x, const std::vector<bool>& is_target,
@@ -183,6 +199,108 @@ Status SvmClassifier::train(const std::vector<std::vector<double>>& x,
     if (!(sigmoid_.a < 0.0)) sigmoid_ = PlattSigmoid{};
   }
   model_ = std::move(model);
+  return Status::ok();
+}
+
+namespace {
+
+constexpr std::uint32_t kSvmEncoding = 1;
+constexpr std::size_t kMaxFeatures = 4096;
+constexpr std::int32_t kMaxSupportVectors = 1 << 20;
+
+}  // namespace
+
+void SvmClassifier::write(ModelWriter& out) const {
+  const svm_model& m = *model_->model;
+  out.u32(kSvmEncoding);
+  out.f64(m.param.gamma);
+  out.f64(model_->sign);
+  out.u64(model_->dim);
+  out.f64(m.rho[0]);
+  out.i32(m.label[0]);
+  out.i32(m.label[1]);
+  out.i32(m.nSV[0]);
+  out.i32(m.nSV[1]);
+  out.i32(m.l);
+  for (int i = 0; i < m.l; ++i) {
+    out.f64(m.sv_coef[0][i]);
+    std::vector<double> values;
+    for (const svm_node* n = m.SV[i]; n->index != -1; ++n) {
+      // Dense rows: node k has index k + 1 (fillProblem, decision()).
+      values.push_back(n->value);
+    }
+    out.doubles(values);
+  }
+  out.f64(sigmoid_.a);
+  out.f64(sigmoid_.b);
+}
+
+Status SvmClassifier::read(ModelReader& in) {
+  const auto corrupt = [](const std::string& what) {
+    return dataLoss("stored SVM is corrupt (" + what + ")");
+  };
+  std::uint32_t encoding = 0;
+  if (!in.u32(&encoding) || encoding != kSvmEncoding) return corrupt("encoding");
+  auto model = std::make_unique<LibsvmModel>();
+  auto loaded = std::make_unique<LoadedSvm>();
+  double gamma = 0.0;
+  std::uint64_t dim = 0;
+  std::int32_t l = 0;
+  if (!in.finite(&gamma) || !in.finite(&model->sign) || !in.u64(&dim) ||
+      !in.finite(&loaded->rho[0]) || !in.i32(&loaded->label[0]) || !in.i32(&loaded->label[1]) ||
+      !in.i32(&loaded->n_sv[0]) || !in.i32(&loaded->n_sv[1]) || !in.i32(&l)) {
+    return corrupt("header");
+  }
+  const bool labels_ok = (loaded->label[0] == 1 && loaded->label[1] == -1) ||
+                         (loaded->label[0] == -1 && loaded->label[1] == 1);
+  if (!(gamma > 0.0) || (model->sign != 1.0 && model->sign != -1.0) || dim == 0 ||
+      dim > kMaxFeatures || !labels_ok || l <= 0 || l > kMaxSupportVectors || loaded->n_sv[0] < 0 ||
+      loaded->n_sv[1] < 0 || loaded->n_sv[0] + loaded->n_sv[1] != l) {
+    return corrupt("header values");
+  }
+  model->dim = static_cast<std::size_t>(dim);
+  loaded->coef.resize(static_cast<std::size_t>(l));
+  loaded->nodes.resize(static_cast<std::size_t>(l) * (model->dim + 1));
+  for (std::int32_t i = 0; i < l; ++i) {
+    std::vector<double> values;
+    if (!in.finite(&loaded->coef[i]) || !in.doubles(&values, kMaxFeatures) ||
+        values.size() != model->dim) {
+      return corrupt("support vector " + std::to_string(i));
+    }
+    svm_node* row = &loaded->nodes[static_cast<std::size_t>(i) * (model->dim + 1)];
+    for (std::size_t k = 0; k < model->dim; ++k) {
+      row[k].index = static_cast<int>(k) + 1;
+      row[k].value = values[k];
+    }
+    row[model->dim].index = -1;
+    row[model->dim].value = 0.0;
+  }
+  PlattSigmoid sigmoid;
+  if (!in.finite(&sigmoid.a) || !in.finite(&sigmoid.b)) return corrupt("sigmoid");
+  for (std::int32_t i = 0; i < l; ++i) {
+    loaded->sv.push_back(&loaded->nodes[static_cast<std::size_t>(i) * (model->dim + 1)]);
+  }
+  loaded->coef_rows[0] = loaded->coef.data();
+  svm_model& m = loaded->model;
+  int target_label[1];
+  double weight[1];
+  m.param = makeParameter(SvmParams{1.0, gamma, 1.0, 0}, target_label, weight);
+  // The weight arrays are only read by training; none is kept.
+  m.param.nr_weight = 0;
+  m.param.weight_label = nullptr;
+  m.param.weight = nullptr;
+  m.nr_class = 2;
+  m.l = l;
+  m.SV = loaded->sv.data();
+  m.sv_coef = loaded->coef_rows;
+  m.rho = loaded->rho;
+  m.label = loaded->label;
+  m.nSV = loaded->n_sv;
+  m.free_sv = 0;
+  model->loaded = std::move(loaded);
+  model->model = &model->loaded->model;
+  model_ = std::move(model);
+  sigmoid_ = sigmoid;
   return Status::ok();
 }
 

@@ -22,6 +22,8 @@ struct svm_node;
 namespace attendant::recognition {
 
 struct LibsvmModel;  // svm_classifier.cpp
+class ModelReader;
+class ModelWriter;
 
 struct SvmParams {
   double c = 32.0;             // cost of a margin violation, 1
@@ -55,6 +57,15 @@ class SvmClassifier {
   double probability(const std::vector<double>& x) const;
 
   const PlattSigmoid& sigmoid() const { return sigmoid_; }
+
+  // The trained model (support vectors, coefficients, rho, kernel
+  // parameters) and the sigmoid in model_codec.h's encoding. A read
+  // classifier gives bit-identical decision values and probabilities: the
+  // same libsvm prediction runs on the same numbers in the same order.
+  // Precondition for write: trained(). read() gives dataLoss for data that
+  // is not a two-class RBF C-SVC of this encoding.
+  void write(ModelWriter& out) const;
+  Status read(ModelReader& in);
 
  private:
   std::unique_ptr<LibsvmModel> model_;

@@ -11,5 +11,6 @@ attendant_module(attendant_recognition_enrollment
     person_observation.cpp
     enrollment_session.cpp
     enrollment_store.cpp
+    stored_user_model.cpp
   DEPENDS
     attendant_recognition opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::SQLITE3)

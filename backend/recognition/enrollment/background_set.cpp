@@ -7,6 +7,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "backend/core/data_paths.h"
 #include "backend/recognition/body/utkinect_reader.h"
 
 namespace attendant::recognition {
@@ -93,6 +94,23 @@ Result<BackgroundBodies> loadBackgroundBodies(const std::string& data_dir,
   if (out.takes.empty())
     return notFound("background bodies: no take under '" + root.string() + "'");
   return out;
+}
+
+Result<BackgroundSet> loadConfiguredBackground(const Config& config,
+                                               const FaceRecognizerOptions& options,
+                                               FaceDetector& detector) {
+  auto face_subjects = parseSubjectList(config.getString("enrollment.face_background"),
+                                        "enrollment.face_background");
+  if (!face_subjects.isOk()) return face_subjects.status();
+  auto body_subjects = parseSubjectList(config.getString("enrollment.body_background"),
+                                        "enrollment.body_background");
+  if (!body_subjects.isOk()) return body_subjects.status();
+  const std::string data_dir = sharedDataDirectory();
+  auto faces = loadBackgroundFaces(data_dir, face_subjects.value(), options, detector);
+  if (!faces.isOk()) return faces.status();
+  auto bodies = loadBackgroundBodies(data_dir, body_subjects.value(), {1, 2});
+  if (!bodies.isOk()) return bodies.status();
+  return BackgroundSet{std::move(faces.value()), std::move(bodies.value())};
 }
 
 }  // namespace attendant::recognition

@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "backend/core/config/config.h"
 #include "backend/core/status.h"
 #include "backend/msgs/sensor_msgs.h"
 #include "backend/recognition/face/face_detector.h"
@@ -50,5 +51,18 @@ Result<BackgroundFaces> loadBackgroundFaces(const std::string& data_dir,
 Result<BackgroundBodies> loadBackgroundBodies(const std::string& data_dir,
                                               const std::vector<int>& subjects,
                                               const std::vector<int>& takes);
+
+struct BackgroundSet {
+  BackgroundFaces faces;
+  BackgroundBodies bodies;
+};
+
+// The configured background people (enrollment.face_background, the ORL
+// subjects; enrollment.body_background, takes e01 and e02 of the UTKinect
+// subjects) from sharedDataDirectory(). invalidArgument for a malformed
+// subject list, notFound when the data is absent.
+Result<BackgroundSet> loadConfiguredBackground(const Config& config,
+                                               const FaceRecognizerOptions& options,
+                                               FaceDetector& detector);
 
 }  // namespace attendant::recognition

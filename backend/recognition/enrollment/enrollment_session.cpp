@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 namespace attendant::recognition {
 namespace {
@@ -18,6 +19,12 @@ bool upperBodyTracked(const msg::Skeleton& s) {
     if (s.stateOf(j) != msg::JointState::kTracked) return false;
   }
   return true;
+}
+
+std::string metres(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f m", v);
+  return text;
 }
 
 }  // namespace
@@ -65,8 +72,17 @@ bool EnrollmentSession::addFrame(const msg::RawImage& color, const msg::Skeleton
   auto view = imageView(color);
   if (person == nullptr || !view.isOk() || view.value().channels() != 3) {
     ++frames_rejected_;
+    if (person != nullptr) {
+      last_rejection_ = "no usable colour image";
+    } else if (body_id_) {
+      last_rejection_ = "body " + std::to_string(*body_id_) + " is not in view";
+    } else {
+      last_rejection_ = "nobody in the distance band " + metres(quality_.min_distance) + " - " +
+                        metres(quality_.max_distance);
+    }
     return false;
   }
+  if (lock_person_ && !body_id_) body_id_ = person->body_id;
   const PersonObservation seen = extractor_.observe(view.value(), *person);
   bool used = false;
   const bool in_band =
@@ -92,7 +108,16 @@ bool EnrollmentSession::addFrame(const msg::RawImage& color, const msg::Skeleton
     }
     used = true;
   }
-  if (!used) ++frames_rejected_;
+  if (!used) {
+    ++frames_rejected_;
+    if (!in_band) {
+      last_rejection_ = "hip at " + metres(seen.hip_depth) + ", outside the distance band";
+    } else if (!upperBodyTracked(*person)) {
+      last_rejection_ = "upper body not fully tracked and no sharp face";
+    } else {
+      last_rejection_ = "sample limits reached";
+    }
+  }
   return used;
 }
 

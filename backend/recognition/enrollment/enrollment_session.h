@@ -6,6 +6,8 @@
 // frame is checked: a face sample needs a face found near the head joint and
 // sharp enough; a skeleton sample needs the upper body fully tracked (the
 // legs too, for the full-body method) and the hip inside the distance band.
+// With lockPerson(), the first person chosen so is kept for the rest of the
+// capture (a live enrollment must not drift to someone walking past).
 #pragma once
 
 #include <cstdint>
@@ -36,8 +38,15 @@ class EnrollmentSession {
   EnrollmentSession(std::string name, const ObservationExtractor& extractor,
                     EnrollmentQuality quality, std::optional<std::uint32_t> body_id = {});
 
-  // Returns true when the frame gave at least one sample.
+  // Returns true when the frame gave at least one sample; otherwise
+  // lastRejection() says why not.
   bool addFrame(const msg::RawImage& color, const msg::Skeletons& skeletons);
+
+  // Keeps the first person chosen (by body id) from then on.
+  void lockPerson() { lock_person_ = true; }
+  // The body id captured: the one given or locked; nullopt before a lock.
+  std::optional<std::uint32_t> personId() const { return body_id_; }
+  const std::string& lastRejection() const { return last_rejection_; }
 
   // The samples with Z(0) as the per-joint mean of the dress signatures.
   EnrollmentSamples finish(std::int64_t created_ns, bool consent) const;
@@ -58,6 +67,8 @@ class EnrollmentSession {
   std::array<int, msg::kJointCount> dress_count_{};
   int frames_seen_ = 0;
   int frames_rejected_ = 0;
+  bool lock_person_ = false;
+  std::string last_rejection_;
 };
 
 }  // namespace attendant::recognition

@@ -287,14 +287,14 @@ Result<std::vector<EnrolledUserInfo>> EnrollmentStore::listUsers() const {
               "SELECT name, created_ns, consent, "
               "(SELECT count(*) FROM face_samples f WHERE f.user_id = u.id), "
               "(SELECT count(*) FROM skeleton_samples s WHERE s.user_id = u.id), "
-              "(SELECT count(*) FROM dress_templates d WHERE d.user_id = u.id) "
-              "FROM users u ORDER BY name");
+              "(SELECT count(*) FROM dress_templates d WHERE d.user_id = u.id), id "
+              "FROM users u ORDER BY id");
   if (!q.ok()) return sqlError(db_, "listing users");
   std::vector<EnrolledUserInfo> out;
   int rc = SQLITE_ROW;
   while ((rc = q.step()) == SQLITE_ROW) {
     out.push_back({q.text(0), q.integer(1), q.integer(2) != 0, static_cast<int>(q.integer(3)),
-                   static_cast<int>(q.integer(4)), q.integer(5) > 0});
+                   static_cast<int>(q.integer(4)), q.integer(5) > 0, q.integer(6)});
   }
   if (rc != SQLITE_DONE) return sqlError(db_, "listing users");
   return out;

@@ -7,7 +7,7 @@
 //   face_samples(user_id, seq, width, height, pixels)       prepared patches
 //   skeleton_samples(user_id, seq, body_id, joints)          20 x (x y z) + states
 //   dress_templates(user_id, valid_mask, features)           Z(0), 320 floats
-//   models(user_id, kind, version, params, blob)             trained-model records
+//   models(user_id, kind, version, params, blob)             trained models (stored_user_model.h)
 // Every user's rows reference users(id) ON DELETE CASCADE, so deleting a
 // user removes all of their biometric data; the file is then compacted
 // (VACUUM) so nothing of it remains in free pages. Every change runs in one
@@ -40,6 +40,7 @@ struct EnrolledUserInfo {
   int face_samples = 0;
   int skeleton_samples = 0;
   bool has_dress = false;
+  std::int64_t id = 0;  // users.id; the id of a deleted user may be given to a later one
 };
 
 // A record of a trained model: what it was trained with and how it

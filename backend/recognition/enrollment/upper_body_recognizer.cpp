@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "backend/recognition/body/body_features.h"
+#include "backend/recognition/body/model_codec.h"
 
 namespace attendant::recognition {
 namespace {
@@ -106,6 +107,25 @@ std::optional<double> UpperBodyRecognizer::scoreWindow(
   auto f = windowFeatures(frames);
   if (!f) return std::nullopt;
   return svm_.probability(scaler_.transform(*f));
+}
+
+void UpperBodyRecognizer::write(ModelWriter& out) const {
+  scaler_.write(out);
+  svm_.write(out);
+}
+
+Status UpperBodyRecognizer::read(ModelReader& in) {
+  MinMaxScaler scaler;
+  SvmClassifier svm;
+  if (Status s = scaler.read(in); !s.isOk()) return s;
+  if (scaler.dimension() != static_cast<std::size_t>(kUpperBodyFeatureCount)) {
+    return dataLoss("stored upper-body limits have " + std::to_string(scaler.dimension()) +
+                    " features, expected " + std::to_string(kUpperBodyFeatureCount));
+  }
+  if (Status s = svm.read(in); !s.isOk()) return s;
+  scaler_ = std::move(scaler);
+  svm_ = std::move(svm);
+  return Status::ok();
 }
 
 }  // namespace attendant::recognition

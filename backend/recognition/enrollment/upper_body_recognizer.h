@@ -23,6 +23,9 @@
 
 namespace attendant::recognition {
 
+class ModelReader;
+class ModelWriter;
+
 constexpr int kUpperBodyFeatureCount = 11;
 
 struct UpperBodyOptions {
@@ -50,6 +53,12 @@ class UpperBodyRecognizer {
   std::optional<double> scoreWindow(const std::vector<const msg::Skeleton*>& frames) const;
 
   const UpperBodyOptions& options() const { return options_; }
+
+  // The training limits and the SVM (model_codec.h); options are the
+  // caller's. Precondition for write: trained(). read() checks that the
+  // limits have kUpperBodyFeatureCount features.
+  void write(ModelWriter& out) const;
+  Status read(ModelReader& in);
 
  private:
   UpperBodyOptions options_;

@@ -2,10 +2,24 @@
 
 #include <chrono>
 
+#include "backend/recognition/body/model_codec.h"
+
 namespace attendant::recognition {
 namespace {
 
 constexpr int kHoldOutEvery = 4;  // every 4th block of user samples is validation data
+constexpr std::uint32_t kBlobMagic = 0x4d555441;  // "ATUM" read little-endian
+
+void writeValidation(ModelWriter& out, const ModalityValidation& v) {
+  out.i32(v.genuine);
+  out.i32(v.impostor);
+  out.f64(v.far);
+  out.f64(v.frr);
+}
+
+bool readValidation(ModelReader& in, ModalityValidation* v) {
+  return in.i32(&v->genuine) && in.i32(&v->impostor) && in.finite(&v->far) && in.finite(&v->frr);
+}
 
 std::vector<const msg::Skeleton*> pointers(const std::vector<msg::Skeleton>& frames, int first,
                                            int count) {
@@ -164,6 +178,88 @@ std::optional<BodyScore> UserModel::scoreBody(
 std::optional<double> UserModel::scoreDress(const DressSignature& signature) const {
   if (dress_.valid.none()) return std::nullopt;
   return dressSimilarity(signature, dress_);
+}
+
+std::string UserModel::serialize(const EnrollmentReport& report) const {
+  ModelWriter payload;
+  payload.i32(report.face_samples);
+  payload.i32(report.skeleton_samples);
+  payload.i32(report.dress_joints);
+  payload.i32(report.frames_seen);
+  payload.i32(report.frames_rejected);
+  writeValidation(payload, report.face);
+  writeValidation(payload, report.body);
+  payload.f64(report.train_ms);
+  payload.u8(face_.trained() ? 1 : 0);
+  if (face_.trained()) face_.write(payload);
+  upper_.write(payload);
+  payload.u8(body_.trained() ? 1 : 0);
+  if (body_.trained()) body_.write(payload);
+
+  ModelWriter out;
+  out.u32(kBlobMagic);
+  out.u32(kUserModelFormatVersion);
+  out.u64(payload.data().size());
+  out.u64(fnv1a64(payload.data()));
+  std::string blob = out.release();
+  blob += payload.data();
+  return blob;
+}
+
+Result<std::unique_ptr<UserModel>> UserModel::deserialize(const std::string& blob,
+                                                          const EnrollmentSamples& samples,
+                                                          const UserModelOptions& options,
+                                                          EnrollmentReport* report) {
+  const auto corrupt = [](const std::string& why) {
+    return dataLoss("stored user model is corrupt (" + why + ")");
+  };
+  ModelReader header(blob);
+  std::uint32_t magic = 0;
+  std::uint32_t version = 0;
+  std::uint64_t length = 0;
+  std::uint64_t checksum = 0;
+  if (!header.u32(&magic) || !header.u32(&version) || !header.u64(&length) ||
+      !header.u64(&checksum)) {
+    return corrupt("shorter than its header");
+  }
+  if (magic != kBlobMagic) return corrupt("not a user-model blob");
+  if (version != static_cast<std::uint32_t>(kUserModelFormatVersion)) {
+    return dataLoss("stored user model has format version " + std::to_string(version) +
+                    ", this build reads " + std::to_string(kUserModelFormatVersion));
+  }
+  constexpr std::size_t kHeaderBytes = 24;
+  if (blob.size() - kHeaderBytes != length) {
+    return corrupt("payload of " + std::to_string(blob.size() - kHeaderBytes) +
+                   " bytes, header says " + std::to_string(length));
+  }
+  const std::string_view payload(blob.data() + kHeaderBytes, blob.size() - kHeaderBytes);
+  if (fnv1a64(payload) != checksum) return corrupt("checksum mismatch");
+
+  std::unique_ptr<UserModel> model(new UserModel(options));
+  model->name_ = samples.name;
+  model->dress_ = samples.dress;
+  ModelReader in(payload);
+  EnrollmentReport r;
+  r.name = samples.name;
+  if (!in.i32(&r.face_samples) || !in.i32(&r.skeleton_samples) || !in.i32(&r.dress_joints) ||
+      !in.i32(&r.frames_seen) || !in.i32(&r.frames_rejected) || !readValidation(in, &r.face) ||
+      !readValidation(in, &r.body) || !in.finite(&r.train_ms)) {
+    return corrupt("report");
+  }
+  std::uint8_t has_face = 0;
+  if (!in.u8(&has_face) || has_face > 1) return corrupt("face flag");
+  if (has_face == 1) {
+    if (Status s = model->face_.read(in); !s.isOk()) return s;
+  }
+  if (Status s = model->upper_.read(in); !s.isOk()) return s;
+  std::uint8_t has_body = 0;
+  if (!in.u8(&has_body) || has_body > 1) return corrupt("full-body flag");
+  if (has_body == 1) {
+    if (Status s = model->body_.read(in); !s.isOk()) return s;
+  }
+  if (!in.atEnd()) return corrupt("trailing bytes");
+  if (report != nullptr) *report = r;
+  return model;
 }
 
 }  // namespace attendant::recognition

@@ -21,6 +21,9 @@
 namespace attendant::recognition {
 
 constexpr int kUserFaceLabel = 0;  // background faces keep their ORL subject numbers (>= 1)
+// Version of UserModel::serialize's encoding; a stored model of another
+// version is retrained, not read.
+constexpr int kUserModelFormatVersion = 1;
 
 struct UserModelOptions {
   FaceRecognizerOptions face;
@@ -47,6 +50,21 @@ class UserModel {
                                                   const BackgroundBodies& bodies,
                                                   const UserModelOptions& options, Rng& rng,
                                                   EnrollmentReport* report);
+
+  // The trained state (Fisherfaces, both body-size SVMs with their min-max
+  // limits) and `report` (the validation of this training) as one blob:
+  // magic, format version, payload length and FNV-1a checksum, then the
+  // payload. The dress template Z(0) is not in it: it is a sample
+  // (EnrollmentSamples::dress), stored and loaded as such.
+  std::string serialize(const EnrollmentReport& report) const;
+  // The model serialize() wrote, with `options` (those it was trained
+  // with; the caller checks that) and the name and Z(0) of `samples`.
+  // dataLoss for a blob that is truncated, fails its checksum, has another
+  // format version or does not decode; never reads out of bounds.
+  static Result<std::unique_ptr<UserModel>> deserialize(const std::string& blob,
+                                                        const EnrollmentSamples& samples,
+                                                        const UserModelOptions& options,
+                                                        EnrollmentReport* report);
 
   std::optional<FaceScore> scoreFace(const cv::Mat& prepared_face) const;
   std::optional<BodyScore> scoreBody(const std::vector<const msg::Skeleton*>& window) const;

@@ -1,10 +1,12 @@
 #include "backend/recognition/face/face_recognizer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <opencv2/face.hpp>
 
+#include "backend/recognition/body/model_codec.h"
 #include "backend/recognition/face/face_preprocessor.h"
 
 namespace attendant::recognition {
@@ -93,6 +95,119 @@ Result<FaceScore> FaceRecognizer::score(const cv::Mat& prepared_face, int target
   s.thesis_accepted =
       s.nearest_label == target_label && s.distance < options_.raw_distance_threshold;
   return s;
+}
+
+namespace {
+
+constexpr std::uint32_t kFaceEncoding = 1;
+constexpr std::size_t kMaxValues = std::size_t{1} << 26;  // 512 MB of doubles
+
+void writeMatrix(ModelWriter& out, const cv::Mat& m) {
+  const cv::Mat d = m.isContinuous() ? m : m.clone();
+  out.i32(d.rows);
+  out.i32(d.cols);
+  out.doubles(std::vector<double>(d.begin<double>(), d.end<double>()));
+}
+
+bool readMatrix(ModelReader& in, cv::Mat* m) {
+  std::int32_t rows = 0;
+  std::int32_t cols = 0;
+  std::vector<double> values;
+  if (!in.i32(&rows) || !in.i32(&cols) || !in.doubles(&values, kMaxValues)) return false;
+  if (rows < 1 || cols < 1 || values.size() != static_cast<std::size_t>(rows) * cols) return false;
+  *m = cv::Mat(rows, cols, CV_64F);
+  std::copy(values.begin(), values.end(), m->begin<double>());
+  return true;
+}
+
+}  // namespace
+
+void FaceRecognizer::write(ModelWriter& out) const {
+  out.u32(kFaceEncoding);
+  out.f64(model_->getThreshold());
+  out.i32(model_->getNumComponents());
+  writeMatrix(out, model_->getMean());
+  writeMatrix(out, model_->getEigenValues());
+  writeMatrix(out, model_->getEigenVectors());
+  const std::vector<cv::Mat> projections = model_->getProjections();
+  out.u64(projections.size());
+  for (const cv::Mat& p : projections) writeMatrix(out, p);
+  const cv::Mat labels = model_->getLabels();
+  for (auto it = labels.begin<int>(); it != labels.end<int>(); ++it) out.i32(*it);
+}
+
+Status FaceRecognizer::read(ModelReader& in) {
+  const auto corrupt = [](const std::string& why) {
+    return dataLoss("stored Fisherfaces model is corrupt (" + why + ")");
+  };
+  std::uint32_t encoding = 0;
+  if (!in.u32(&encoding) || encoding != kFaceEncoding) return corrupt("encoding");
+  double threshold = 0.0;
+  std::int32_t components = 0;
+  cv::Mat mean;
+  cv::Mat eigenvalues;
+  cv::Mat eigenvectors;
+  if (!in.f64(&threshold) || !in.i32(&components) || !readMatrix(in, &mean) ||
+      !readMatrix(in, &eigenvalues) || !readMatrix(in, &eigenvectors)) {
+    return corrupt("matrices");
+  }
+  const int pixels = options_.crop_width * options_.crop_height;
+  if (mean.rows != 1 || mean.cols != pixels) {
+    return corrupt("mean is not a " + std::to_string(options_.crop_width) + "x" +
+                   std::to_string(options_.crop_height) + " face");
+  }
+  const int k = eigenvectors.cols;
+  if (eigenvectors.rows != pixels || eigenvalues.rows != 1 || eigenvalues.cols != k ||
+      components < 0 || components > k || std::isnan(threshold)) {
+    return corrupt("eigenvectors do not match the face size");
+  }
+  std::uint64_t count = 0;
+  if (!in.u64(&count) || count < 2 || count > kMaxValues / static_cast<std::uint64_t>(k)) {
+    return corrupt("projection count");
+  }
+  std::vector<cv::Mat> projections(static_cast<std::size_t>(count));
+  for (cv::Mat& p : projections) {
+    if (!readMatrix(in, &p) || p.rows != 1 || p.cols != k) {
+      return corrupt("a projection has the wrong size");
+    }
+  }
+  cv::Mat labels(1, static_cast<int>(count), CV_32S);
+  for (auto it = labels.begin<int>(); it != labels.end<int>(); ++it) {
+    if (!in.i32(&*it)) return corrupt("labels");
+  }
+  std::vector<int> distinct(labels.begin<int>(), labels.end<int>());
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (distinct.size() < 2) return corrupt("fewer than two people");
+
+  // BasicFaceRecognizer::read takes a FileNode only: written here by
+  // OpenCV from the checked values, with the keys its write() uses; base64
+  // keeps the doubles exact.
+  auto model = cv::face::FisherFaceRecognizer::create();
+  try {
+    cv::FileStorage out(".yml",
+                        cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::BASE64);
+    out << "threshold" << threshold << "num_components" << components << "mean" << mean
+        << "eigenvalues" << eigenvalues << "eigenvectors" << eigenvectors;
+    out << "projections"
+        << "[";
+    for (const cv::Mat& p : projections) out << p;
+    out << "]";
+    out << "labels" << labels << "labelsInfo"
+        << "["
+        << "]";
+    cv::FileStorage fs(out.releaseAndGetString(), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    model->read(fs.root());
+  } catch (const cv::Exception& e) {
+    return corrupt(e.what());
+  }
+  if (model->getProjections().size() != projections.size() ||
+      model->getEigenVectors().size() != eigenvectors.size()) {
+    return corrupt("OpenCV did not read it back");
+  }
+  model_ = model;
+  labels_ = std::move(distinct);
+  return Status::ok();
 }
 
 }  // namespace attendant::recognition

@@ -31,6 +31,9 @@ class FisherFaceRecognizer;
 
 namespace attendant::recognition {
 
+class ModelReader;
+class ModelWriter;
+
 struct FaceRecognizerOptions {
   int crop_width = 32;                     // px, prepared face size
   int crop_height = 40;                    // px
@@ -78,6 +81,17 @@ class FaceRecognizer {
   Result<FaceScore> score(const cv::Mat& prepared_face, int target_label) const;
 
   const FaceRecognizerOptions& options() const { return options_; }
+
+  // The trained Fisherfaces model (mean, eigenvalues, eigenvectors,
+  // training projections and labels, threshold) in model_codec.h's
+  // encoding. read() checks every size against this recognizer's crop size
+  // and hands OpenCV only a FileStorage that OpenCV's own writer made from
+  // the checked matrices (its parser is not made for hostile input), so the
+  // read model predicts bit for bit as the written one. dataLoss for data
+  // that is not such a model; the recognizer is then left as it was.
+  // Precondition for write: trained().
+  void write(ModelWriter& out) const;
+  Status read(ModelReader& in);
 
  private:
   FaceRecognizerOptions options_;

@@ -2,6 +2,7 @@
 # the three modalities and the fuzzy fusion.
 attendant_module(attendant_recognition_stage
   SOURCES
+    live_enrollment.cpp
     recognition_stage.cpp
   DEPENDS
     attendant_recognition_enrollment attendant_runtime_base)

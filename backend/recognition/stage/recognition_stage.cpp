@@ -1,29 +1,12 @@
 #include "backend/recognition/stage/recognition_stage.h"
 
-#include <cstdio>
+#include <algorithm>
 
-#include "backend/core/data_paths.h"
 #include "backend/core/logging.h"
 #include "backend/recognition/enrollment/enrollment_store.h"
+#include "backend/recognition/enrollment/stored_user_model.h"
 
 namespace attendant::recognition {
-namespace {
-
-// What was learned and how well it validates. No training time: events
-// are outputs, and the same scenario and seed must give the same ones.
-std::string describeReport(const EnrollmentReport& r) {
-  char text[400];
-  std::snprintf(text, sizeof(text),
-                "enrolled '%s': %d face, %d skeleton samples, %d dress joints from %d frames "
-                "(%d rejected); validation face FAR %.3f FRR %.3f (%d/%d), upper body FAR %.3f "
-                "FRR %.3f (%d/%d)",
-                r.name.c_str(), r.face_samples, r.skeleton_samples, r.dress_joints, r.frames_seen,
-                r.frames_rejected, r.face.far, r.face.frr, r.face.genuine, r.face.impostor,
-                r.body.far, r.body.frr, r.body.genuine, r.body.impostor);
-  return text;
-}
-
-}  // namespace
 
 RecognitionStageOptions RecognitionStageOptions::fromConfig(const Config& config) {
   RecognitionStageOptions options;
@@ -42,6 +25,7 @@ RecognitionStage::~RecognitionStage() = default;
 
 void RecognitionStage::applyConfig(const Config& config) {
   options_ = RecognitionStageOptions::fromConfig(config);
+  if (live_enrollment_) live_enrollment_->setOptions(LiveEnrollmentOptions::fromConfig(config));
 }
 
 Status RecognitionStage::connect(StageContext& context) {
@@ -50,6 +34,11 @@ Status RecognitionStage::connect(StageContext& context) {
   color_ = context.input(topics::kCameraColor, 4);
   skeletons_ = context.input(topics::kSkeletons, 8);
   people_ = context.input(topics::kPeople, 4);
+  // Commands must never be lost: a deep mailbox, drained every update.
+  commands_ = context.input(topics::kCommand, 256);
+  live_enrollment_ =
+      std::make_unique<LiveEnrollment>(*bus_, LiveEnrollmentOptions::fromConfig(context.config()),
+                                       context.rng().fork("live_enrollment"));
   auto fusion = FuzzyFusion::load(FuzzyFusionOptions::fromConfig(context.config()));
   if (!fusion.isOk()) return fusion.status();
   fusion_ = std::move(fusion.value());
@@ -71,69 +60,79 @@ Status RecognitionStage::buildModel(StageContext& context) {
   const UserModelOptions model_options = UserModelOptions::fromConfig(config);
   extractor_ =
       std::make_unique<ObservationExtractor>(*detector_, model_options.face, model_options.dress);
+  training_ = UserModelTraining::fromConfig(config, *detector_);
+  live_enrollment_->setTools(extractor_.get(), &*training_);
 
-  EnrollmentSamples samples;
+  // Malformed subject lists are configuration errors, even when a stored
+  // model makes the background unnecessary.
+  for (const char* key : {"enrollment.face_background", "enrollment.body_background"}) {
+    auto subjects = parseSubjectList(config.getString(key), key);
+    if (!subjects.isOk()) return subjects.status();
+  }
+  const UserModelTraining& training = *training_;
+  Rng rng = context.rng().fork("user_model");
   const std::string& store_path = config.getString("enrollment.store_path");
+  Result<StoredUserModel> built = notFound("no enrolled user");
+  std::string user;
   if (!store_path.empty()) {
     // A configured store that cannot be read is an error, not a silent
     // fallback to nobody.
     auto store = EnrollmentStore::open(store_path);
     if (!store.isOk()) return store.status();
-    std::string user = config.getString("enrollment.user");
+    auto users = store.value()->listUsers();
+    if (!users.isOk()) return users.status();
+    user = config.getString("enrollment.user");
+    if (user.empty() && users.value().empty()) {
+      pending_events_.push_back("the enrollment store '" + store_path +
+                                "' holds no users: enroll one with ENROLL_START");
+      return Status::ok();
+    }
     if (user.empty()) {
-      auto users = store.value()->listUsers();
-      if (!users.isOk()) return users.status();
       if (users.value().size() != 1) {
         return invalidArgument("enrollment.user: the store '" + store_path + "' holds " +
                                std::to_string(users.value().size()) +
                                " users; name the one to follow");
       }
       user = users.value().front().name;
+    } else if (std::none_of(users.value().begin(), users.value().end(),
+                            [&](const EnrolledUserInfo& u) { return u.name == user; })) {
+      return notFound("enrollment.user: the store '" + store_path + "' has no user '" + user + "'");
     }
-    auto loaded = store.value()->loadUser(user);
-    if (!loaded.isOk()) return loaded.status();
-    samples = std::move(loaded.value());
+    // The stored model when it is current, else trained and stored.
+    built = loadUserModel(*store.value(), user, training, rng);
   } else if (!enrollment_.empty()) {
     EnrollmentSession session(enrollment_name_, *extractor_, EnrollmentQuality::fromConfig(config));
     for (const auto& frame : enrollment_) session.addFrame(frame.color, frame.skeletons);
-    samples = session.finish(0, true);
-    report_.frames_seen = session.framesSeen();
-    report_.frames_rejected = session.framesRejected();
+    const EnrollmentSamples samples = session.finish(0, true);
+    user = samples.name;
+    built = trainUserModel(samples, training, rng);
+    if (built.isOk()) {
+      built.value().report.frames_seen = session.framesSeen();
+      built.value().report.frames_rejected = session.framesRejected();
+    }
   } else {
     pending_events_.push_back("no enrolled user: recognition gives no scores");
     return Status::ok();
   }
-
-  const std::string data_dir = sharedDataDirectory();
-  auto face_subjects = parseSubjectList(config.getString("enrollment.face_background"),
-                                        "enrollment.face_background");
-  if (!face_subjects.isOk()) return face_subjects.status();
-  auto body_subjects = parseSubjectList(config.getString("enrollment.body_background"),
-                                        "enrollment.body_background");
-  if (!body_subjects.isOk()) return body_subjects.status();
-  auto faces = loadBackgroundFaces(data_dir, face_subjects.value(), model_options.face, *detector_);
-  auto bodies = loadBackgroundBodies(data_dir, body_subjects.value(), {1, 2});
-  if (!faces.isOk() || !bodies.isOk()) {
-    pending_events_.push_back("no background data for training the user model (" +
-                              (faces.isOk() ? bodies.status() : faces.status()).message() + ")");
+  if (!built.isOk()) {
+    pending_events_.push_back(
+        built.status().code() == StatusCode::kNotFound
+            ? "no background data for training the user model (" + built.status().message() + ")"
+            : "enrollment of '" + user + "' failed: " + built.status().message());
     return Status::ok();
   }
-  Rng rng = context.rng().fork("user_model");
-  const int frames_seen = report_.frames_seen;
-  const int frames_rejected = report_.frames_rejected;
-  auto model =
-      UserModel::train(samples, faces.value(), bodies.value(), model_options, rng, &report_);
-  report_.frames_seen = frames_seen;
-  report_.frames_rejected = frames_rejected;
-  if (!model.isOk()) {
-    pending_events_.push_back("enrollment of '" + samples.name +
-                              "' failed: " + model.status().message());
-    return Status::ok();
+  model_ = std::move(built.value().model);
+  report_ = built.value().report;
+  pending_events_.push_back(describeEnrollment(report_));
+  if (built.value().retrained) {
+    moduleLogger("recognition")
+        ->info("{}; trained in {:.0f} ms{}", pending_events_.back(), built.value().elapsed_ms,
+               built.value().reason.empty() ? "" : " (" + built.value().reason + ")");
+  } else {
+    moduleLogger("recognition")
+        ->info("{}; stored model loaded in {:.1f} ms", pending_events_.back(),
+               built.value().elapsed_ms);
   }
-  model_ = std::move(model.value());
-  pending_events_.push_back(describeReport(report_));
-  moduleLogger("recognition")
-      ->info("{}; trained in {:.0f} ms", pending_events_.back(), report_.train_ms);
   return Status::ok();
 }
 
@@ -147,11 +146,30 @@ void RecognitionStage::publishEvent(Stamp stamp, const std::string& kind,
   bus_->publish(topics::kEvents, std::move(event));
 }
 
+void RecognitionStage::useModel(std::unique_ptr<UserModel> model, const EnrollmentReport& report) {
+  model_ = std::move(model);
+  report_ = report;
+  // Face scores held from the previous model mean nothing for this one.
+  for (auto& [id, history] : bodies_) {
+    history.face.reset();
+    history.has_face_try = false;
+  }
+}
+
 void RecognitionStage::update(Stamp now) {
   if (!events_published_) {
     for (const auto& detail : pending_events_) publishEvent(now, "recognition", detail);
     pending_events_.clear();
     events_published_ = true;
+  }
+  for (const auto& command : commands_->drain()) {
+    if (!msg::isEnrollmentCommand(command->kind)) continue;
+    const auto deleted = live_enrollment_->handle(now, *command);
+    if (deleted && model_ && model_->name() == *deleted) {
+      useModel(nullptr, EnrollmentReport{});
+      publishEvent(now, "recognition",
+                   "the user '" + *deleted + "' was deleted: recognition gives no scores");
+    }
   }
   if (auto people = people_->takeLatest()) latest_people_ = people;
   for (auto& color : color_->drain()) {
@@ -163,7 +181,11 @@ void RecognitionStage::update(Stamp now) {
     for (const auto& candidate : recent_color_) {
       if (candidate->header.stamp == skeletons->header.stamp) color = candidate;
     }
-    if (color) process(*skeletons, *color);
+    if (!color) continue;
+    process(*skeletons, *color);
+    if (auto trained = live_enrollment_->addFrame(*color, *skeletons)) {
+      useModel(std::move(trained->model), trained->report);
+    }
   }
 }
 

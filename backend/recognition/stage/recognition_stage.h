@@ -10,6 +10,12 @@
 // construction (a scenario enrolling its user at start runs the same
 // enrollment procedure on them). Without either, or without the background
 // data, the stage publishes scores with no modality and an /events warning.
+// A configured store that holds nobody yet is not an error: the stage
+// starts without a model.
+//
+// It also answers the ENROLL_* commands on /command (live_enrollment.h):
+// a user enrolled from the camera replaces the model at once, and deleting
+// the user whose model is in use drops it.
 #pragma once
 
 #include <deque>
@@ -20,8 +26,10 @@
 #include <vector>
 
 #include "backend/recognition/enrollment/enrollment_session.h"
+#include "backend/recognition/enrollment/stored_user_model.h"
 #include "backend/recognition/enrollment/user_model.h"
 #include "backend/recognition/fusion/fuzzy_fusion.h"
+#include "backend/recognition/stage/live_enrollment.h"
 #include "backend/runtime/stage.h"
 
 namespace attendant::recognition {
@@ -55,6 +63,8 @@ class RecognitionStage final : public Stage {
   // The enrollment outcome (empty name when no model was trained).
   const EnrollmentReport& enrollmentReport() const { return report_; }
   bool hasModel() const { return model_ != nullptr; }
+  // The name of the user recognised; empty without a model.
+  std::string modelUser() const { return model_ ? model_->name() : std::string(); }
 
  private:
   struct BodyHistory {
@@ -70,6 +80,7 @@ class RecognitionStage final : public Stage {
   Status buildModel(StageContext& context);
   void process(const msg::Skeletons& skeletons, const msg::RawImage& color);
   void publishEvent(Stamp stamp, const std::string& kind, const std::string& detail);
+  void useModel(std::unique_ptr<UserModel> model, const EnrollmentReport& report);
 
   Bus* bus_ = nullptr;
   RecognitionStageOptions options_;
@@ -78,6 +89,9 @@ class RecognitionStage final : public Stage {
   EnrollmentReport report_;
   std::unique_ptr<FaceDetector> detector_;
   std::unique_ptr<ObservationExtractor> extractor_;
+  std::optional<UserModelTraining> training_;
+  std::unique_ptr<LiveEnrollment> live_enrollment_;
+  MailboxHandle<msg::Command> commands_;
   std::unique_ptr<UserModel> model_;
   std::unique_ptr<FuzzyFusion> fusion_;
   MailboxHandle<msg::RawImage> color_;

@@ -7,6 +7,15 @@ target_compile_definitions(test_apps PRIVATE
   ATTENDANT_BACKEND_BIN="$<TARGET_FILE:attendant-backend>")
 add_dependencies(test_apps attendant-backend)
 
+attendant_test(test_users_cli
+  SOURCES
+    users_cli_test.cpp
+  DEPENDS attendant_recognition_enrollment
+  LABELS backend)
+target_compile_definitions(test_users_cli PRIVATE
+  ATTENDANT_USERS_BIN="$<TARGET_FILE:attendant-users>")
+add_dependencies(test_users_cli attendant-users)
+
 # The CLI smoke test: a short headless run on the default scenario.
 add_test(NAME cli_smoke_default_scenario
          COMMAND attendant-backend --scenario ${PROJECT_SOURCE_DIR}/sessions/scenarios/default.yaml

@@ -2,32 +2,19 @@
 // messages and the summary document.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 namespace attendant {
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Outcome = testing::CommandOutcome;
 
 Outcome runBackend(const std::string& arguments) {
-  const std::string command = std::string(ATTENDANT_BACKEND_BIN) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+  return testing::runCommand(ATTENDANT_BACKEND_BIN, arguments);
 }
 
 std::string scenario(const std::string& name) {
@@ -156,6 +143,96 @@ TEST(BackendCliTest, RealTimeRateRunsToo) {
   const nlohmann::json summary = readJson(dir + "/s.json");
   EXPECT_GE(summary["sim_time_s"].get<double>(), 2.5);
   ASSERT_GE(summary["events"].size(), 2u);
+}
+
+// The following metrics of the summary (backend/control/following/
+// follow_metrics.h) on the first seconds of the CI following scenario: the
+// user is recognised and followed from 1 s on.
+TEST(BackendCliTest, FollowingScenarioSummaryHasFollowingMetrics) {
+  ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
+  const std::string dir = testing::scratchDir("BackendCliTest_Following");
+  const std::string json = dir + "/summary.json";
+  const Outcome run =
+      runBackend("--scenario " + scenario("follow_short") + " --duration 5 --summary-json " + json);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json summary = readJson(json);
+  const nlohmann::json& m = summary["metrics"];
+  for (const char* key :
+       {"user_distance_mean_m", "user_distance_min_m", "time_in_band_frac", "following_frac",
+        "wrong_person_events_count", "target_lost_count", "user_reacquired_count",
+        "reacquire_time_max_s", "user_id_switches_count"}) {
+    ASSERT_TRUE(m.contains(key)) << key << " missing in " << m.dump();
+  }
+  EXPECT_GT(m["following_frac"].get<double>(), 0.5);
+  EXPECT_GE(m["time_in_band_frac"].get<double>(), 0.0);
+  EXPECT_LE(m["time_in_band_frac"].get<double>(), 1.0);
+  // The user stands 1.8 m ahead of the robot at the start.
+  EXPECT_GT(m["user_distance_mean_m"].get<double>(), 1.2);
+  EXPECT_LT(m["user_distance_mean_m"].get<double>(), 3.0);
+  EXPECT_GT(m["user_distance_min_m"].get<double>(), 0.8);
+  EXPECT_LE(m["user_distance_min_m"].get<double>(), m["user_distance_mean_m"].get<double>());
+  EXPECT_EQ(m["wrong_person_events_count"].get<double>(), 0.0);
+  EXPECT_EQ(m["user_id_switches_count"].get<double>(), 0.0);
+  EXPECT_GE(m["target_lost_count"].get<double>(), m["user_reacquired_count"].get<double>());
+  ASSERT_TRUE(summary.contains("following"));
+  EXPECT_TRUE(summary["following"]["target_lost_t_s"].is_array());
+  EXPECT_EQ(summary["following"]["target_lost_t_s"].size(),
+            static_cast<std::size_t>(m["target_lost_count"].get<double>()));
+}
+
+// A short escort run (camera at 10 Hz to keep it quick): the seated user
+// points forward at 1 s and raises a hand at 3 s.
+constexpr char kShortEscort[] = R"(name: cli_escort
+seed: 5
+duration: 4.5
+robot: {type: humanoid_wheelchair, pose: [0, 0, 0], max_linear_speed: 0.3,
+        max_angular_speed: 0.3, max_linear_accel: 0.3}
+map:
+  walls:
+    - {from: [-3, -3], to: [12, -3]}
+    - {from: [-3, 3], to: [12, 3]}
+sensors:
+  camera: {rate: 10}
+people:
+  - name: user
+    role: wheelchair_user
+    face: 3
+    body: 2
+    upper_color: [60, 100, 170]
+    lower_color: [40, 40, 40]
+    script:
+      - {at: 1, do: point, direction: FORWARD, duration: 1.5}
+      - {at: 3, do: raise_hand, duration: 1.2}
+)";
+
+TEST(BackendCliTest, EscortSummaryScoresTheScriptedGestures) {
+  ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
+  const std::string dir = testing::scratchDir("BackendCliTest_Escort");
+  const std::string yaml = dir + "/cli_escort.yaml";
+  std::ofstream(yaml) << kShortEscort;
+  const std::string json = dir + "/summary.json";
+  const Outcome run = runBackend("--scenario " + yaml + " --summary-json " + json);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json summary = readJson(json);
+  const nlohmann::json& m = summary["metrics"];
+  for (const char* key :
+       {"gestures_scripted_count", "gestures_recognised_count", "gesture_accuracy_frac",
+        "gesture_latency_max_s", "spurious_gesture_commands_count", "obstacle_stops_count",
+        "collision_stops_count"}) {
+    ASSERT_TRUE(m.contains(key)) << key << " missing in " << m.dump();
+  }
+  EXPECT_EQ(m["gestures_scripted_count"].get<double>(), 2.0);
+  EXPECT_EQ(m["gestures_recognised_count"].get<double>(), 2.0);
+  EXPECT_EQ(m["spurious_gesture_commands_count"].get<double>(), 0.0);
+  EXPECT_GT(m["gesture_latency_max_s"].get<double>(), 0.0);
+  EXPECT_LT(m["gesture_latency_max_s"].get<double>(), 1.0);
+  EXPECT_EQ(m["obstacle_stops_count"].get<double>(), 0.0);  // an empty corridor
+  ASSERT_TRUE(summary.contains("escort"));
+  const nlohmann::json& gestures = summary["escort"]["gestures"];
+  ASSERT_EQ(gestures.size(), 2u);
+  EXPECT_EQ(gestures[0]["command"], "GO_FORWARD");
+  EXPECT_EQ(gestures[1]["command"], "EMERGENCY_STOP");
+  EXPECT_FALSE(summary.contains("following"));
 }
 
 }  // namespace

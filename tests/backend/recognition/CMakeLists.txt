@@ -27,3 +27,4 @@ target_compile_definitions(test_recognition PRIVATE
   ATTENDANT_EVAL_BINARY="$<TARGET_FILE:attendant-eval>")
 
 add_subdirectory(enrollment)
+add_subdirectory(stage)

@@ -9,5 +9,6 @@ attendant_test(test_sim
     robot_body_test.cpp
     simulator_test.cpp
     camera_rig_test.cpp
+    face_texture_test.cpp
   DEPENDS attendant_sim attendant_runtime opencv_objdetect
   LABELS backend)

@@ -29,13 +29,8 @@ Scenario facingScenario(double distance, int face_subject, int body_subject) {
 }
 
 VisiblePerson visible(const Scenario& scenario, const std::vector<PersonBody>& bodies) {
-  VisiblePerson person;
-  person.person_id = 1;
-  person.pose = worldPose(bodies[0], scenario.people[0].pose, PersonActivity{});
-  person.appearance.upper = scenario.people[0].upper_color;
-  person.appearance.lower = scenario.people[0].lower_color;
-  person.faces = bodies[0].faces ? &*bodies[0].faces : nullptr;
-  return person;
+  return visiblePerson(1, scenario.people[0], bodies[0],
+                       worldPose(bodies[0], scenario.people[0].pose, PersonActivity{}));
 }
 
 cv::Mat colorMat(const msg::RawImage& image) {

@@ -23,6 +23,19 @@ TEST(ScenarioLoaderTest, MinimalScenarioGetsDefaults) {
   EXPECT_DOUBLE_EQ(scenario->laser.rate_hz, 37.5);
 }
 
+TEST(ScenarioLoaderTest, PeopleGetSkinAndHairColours) {
+  auto scenario = parseScenario(
+      "name: t\nrobot: {type: diff_drive, pose: [0, 0, 0]}\npeople:\n"
+      "  - {name: a, pose: [1, 0, 0], skin_color: [140, 95, 70], hair_color: [90, 60, 30]}\n"
+      "  - {name: b, pose: [2, 0, 0]}\n",
+      "t.yaml");
+  ASSERT_TRUE(scenario.isOk()) << scenario.status().toString();
+  EXPECT_EQ(scenario->people[0].skin_color, (RgbColor{140, 95, 70}));
+  EXPECT_EQ(scenario->people[0].hair_color, (RgbColor{90, 60, 30}));
+  EXPECT_EQ(scenario->people[1].skin_color, kDefaultSkinColor);
+  EXPECT_EQ(scenario->people[1].hair_color, kDefaultHairColor);
+}
+
 struct BadCase {
   const char* text;
   const char* expected;  // a fragment of the message
@@ -51,6 +64,9 @@ TEST(ScenarioLoaderTest, BadInputIsRejectedWithLineAndAllowedValues) {
       {"name: t\nrobot: {type: diff_drive, pose: [0, 0, 0]}\nmap:\n  floor:\n    - {type: rough, "
        "min: [2, 2], max: [1, 3]}\n",
        "needs max > min"},
+      {"name: t\nrobot: {type: diff_drive, pose: [0, 0, 0]}\npeople:\n  - {name: a, pose: [0, 0, "
+       "0], skin_color: [300, 0, 0]}\n",
+       "'people[0].skin_color' must be [r, g, b]"},
       {"name: [t\n", "YAML syntax error"},
   };
   for (const auto& c : cases) {

@@ -8,6 +8,9 @@ namespace {
 
 constexpr std::size_t kOdometryHistory = 64;  // samples kept (about 1.3 s at 50 Hz)
 constexpr double kUnassigned = 1e6;           // cost of a gated-out pair
+// s: camera-only people older than this (relative to a scan) no longer
+// support that scan's weak legs (two camera frames at 15 Hz and some margin).
+constexpr double kCameraSupportMaxAge = 0.2;
 
 // Track quality in [0, 1]: grows with the hits, falls while coasting.
 double confidence(const PersonTrack& track, Stamp now, const PeopleTrackerOptions& options) {
@@ -56,6 +59,7 @@ std::optional<Pose2D> PeopleTrackingStage::odometryAt(Stamp stamp) const {
 void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
   track_body_.clear();
   camera_only_.clear();
+  camera_only_stamp_ = skeletons.header.stamp;
   const auto odom = odometryAt(skeletons.header.stamp);
   if (!odom) return;
   const Eigen::Isometry3d base_from_optical = mount_.baseFromOptical();
@@ -144,7 +148,13 @@ void PeopleTrackingStage::update(Stamp /*now*/) {
   for (const auto& scan : scans_->drain()) {
     const auto odom = odometryAt(scan->header.stamp);
     if (!odom) continue;
-    tracker_->process(*scan, *odom);
+    // The camera sees people the laser has no track for: their weak legs may
+    // start one (LaserPeopleOptions::camera_support_radius).
+    std::vector<Eigen::Vector2d> camera_people;
+    if (std::abs((scan->header.stamp - camera_only_stamp_).toSeconds()) <= kCameraSupportMaxAge) {
+      for (const auto& [body, position] : camera_only_) camera_people.push_back(position);
+    }
+    tracker_->process(*scan, *odom, camera_people);
     publish(scan->header.stamp);
   }
   for (const auto& skeletons : skeletons_->drain()) {

@@ -2,7 +2,10 @@
 // part): every scan through LaserPeopleTracker in the odometry frame, and
 // every skeleton frame's hip centres associated with the confirmed tracks
 // (gated Euclidean distance, Hungarian assignment), so recognition results
-// on a skeleton can be carried by a laser track. Publishes
+// on a skeleton can be carried by a laser track. A skeleton no track
+// carries lends its position to the next scans: a weak leg near it may start
+// a track (a user standing still, found again by the camera while the
+// search turns on the spot). Publishes
 // /perception/people after every scan and every skeleton frame; the track
 // the following behaviour follows (from /following/state) is marked as the
 // user.
@@ -50,6 +53,7 @@ class PeopleTrackingStage final : public Stage {
   std::vector<std::shared_ptr<const msg::Odometry>> odometry_history_;
   std::map<std::uint32_t, std::uint32_t> track_body_;     // track id -> body id seen with it
   std::map<std::uint32_t, Eigen::Vector2d> camera_only_;  // body id -> odom position, no track
+  Stamp camera_only_stamp_;                               // the skeleton frame camera_only_ is from
   std::uint32_t user_track_ = 0;
   HungarianSolver solver_;
 };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "backend/sim/gesture_script_score.h"
 #include "backend/sim/robot_body.h"
 #include "backend/sim/scenario_loader.h"
 #include "tests/backend/control/escort/escort_run.h"
@@ -13,26 +14,6 @@
 
 namespace attendant::control {
 namespace {
-
-// What a scripted action should produce on /command (GESTURE), or nothing.
-bool expectedCommand(const sim::ScriptStep& action, msg::CommandKind* kind) {
-  switch (action.action) {
-    case sim::ActionType::kPoint:
-      *kind = action.direction == sim::PointDirection::kLeft ? ::attendant::Command_Kind_TURN_LEFT
-              : action.direction == sim::PointDirection::kRight
-                  ? ::attendant::Command_Kind_TURN_RIGHT
-                  : ::attendant::Command_Kind_GO_FORWARD;
-      return true;
-    case sim::ActionType::kRaiseHand:
-      *kind = ::attendant::Command_Kind_EMERGENCY_STOP;
-      return true;
-    case sim::ActionType::kLookBack:
-      *kind = ::attendant::Command_Kind_GO_BACKWARD;
-      return true;
-    default:
-      return false;
-  }
-}
 
 TEST(EscortScenarioTest, HumanLedReproducesExperimentVIB) {
   const std::string path = testing::sourceDir() + "/sessions/scenarios/wheelchair_human_led.yaml";
@@ -61,38 +42,23 @@ TEST(EscortScenarioTest, HumanLedReproducesExperimentVIB) {
 
   // Gesture accuracy: each scripted instruction sent once as the right
   // command within 1 s of its start; any other gesture command is spurious.
-  const sim::PersonSpec& user = scenario->people.front();
-  int scripted = 0, correct = 0;
-  std::vector<bool> matched(run.commands.size(), false);
-  for (const sim::ScriptStep& action : user.script) {
-    msg::CommandKind kind;
-    if (!expectedCommand(action, &kind)) continue;
-    ++scripted;
-    for (std::size_t i = 0; i < run.commands.size(); ++i) {
-      const auto& c = run.commands[i];
-      const double t = c.stamp.toSeconds();
-      if (c.source == ::attendant::Command_Source_GESTURE && !matched[i] && t >= action.at &&
-          t < action.at + 1.0 && c.kind == kind) {
-        matched[i] = true;
-        ++correct;
-        std::printf("scripted %s at %.1f s: recognised after %.2f s\n",
-                    msg::commandKindName(kind).c_str(), action.at, t - action.at);
-        break;
-      }
-    }
+  const sim::GestureScore gestures =
+      sim::scoreGestures(sim::scriptedInstructions(scenario.value()), run.commands);
+  for (const auto& match : gestures.matches) {
+    std::printf("scripted %s at %.1f s: recognised after %.2f s\n",
+                msg::commandKindName(match.scripted.kind).c_str(), match.scripted.at_s,
+                match.latency_s);
   }
-  int spurious = 0;
-  for (std::size_t i = 0; i < run.commands.size(); ++i) {
-    if (run.commands[i].source != ::attendant::Command_Source_GESTURE || matched[i]) continue;
-    ++spurious;
-    std::printf("spurious %s at %.2f s\n", msg::commandKindName(run.commands[i].kind).c_str(),
-                run.commands[i].stamp.toSeconds());
+  for (const auto& command : gestures.spurious) {
+    std::printf("spurious %s at %.2f s\n", msg::commandKindName(command.kind).c_str(),
+                command.stamp.toSeconds());
   }
-  std::printf("gesture_accuracy_frac %.3f (%d of %d), spurious gesture commands %d\n",
-              scripted > 0 ? static_cast<double>(correct) / scripted : 0.0, correct, scripted,
-              spurious);
-  EXPECT_EQ(correct, scripted);
-  EXPECT_EQ(spurious, 0);
+  std::printf("gesture_accuracy_frac %.3f (%d of %zu), spurious gesture commands %zu\n",
+              gestures.accuracy(), gestures.recognised(), gestures.matches.size(),
+              gestures.spurious.size());
+  EXPECT_EQ(gestures.matches.size(), 5u);
+  EXPECT_EQ(gestures.recognised(), static_cast<int>(gestures.matches.size()));
+  EXPECT_TRUE(gestures.spurious.empty());
 
   // The obstacle stop: the visual estimate when it fired, the gap left.
   for (const auto& o : run.obstacles) {

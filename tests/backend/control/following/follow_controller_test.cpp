@@ -54,6 +54,55 @@ TEST(FollowController, AccelerationIsLimited) {
   EXPECT_NEAR(controller.track({}, 1.8, 0.0, nullptr, 0.1).command.linear, 0.10, 1e-9);
 }
 
+TEST(FollowController, BrakesHarderThanItAccelerates) {
+  FollowControllerOptions options;
+  options.max_linear_accel = 0.5;
+  options.max_linear_decel = 2.0;
+  FollowController controller(options);
+  controller.addUserPosition({8.0, 0.0});
+  for (int i = 0; i < 40; ++i) controller.track({}, 1.8, 1.0, nullptr, 0.1);
+  const double cruising = controller.last().linear;
+  ASSERT_NEAR(cruising, options.max_linear, 1e-9);
+  EXPECT_NEAR(controller.stop(0.1).linear, cruising - 0.2, 1e-9);
+}
+
+// The speed is capped so the robot can brake to stand min_distance short of
+// the user: v <= sqrt(u^2 + 2 a_brake (d - min_distance)).
+TEST(FollowController, SpeedIsCappedByTheStoppingDistanceToTheUser) {
+  FollowControllerOptions options;
+  options.max_linear_accel = 100.0;  // no ramp: look at the wanted speed
+  options.max_linear_decel = 2.0;
+  options.min_distance = 1.5;
+  options.distance_gain = 10.0;  // the distance law alone would want 1.0 m/s
+  FollowController standing(options);
+  standing.addUserPosition({1.7, 0.0});
+  FollowOutput out = standing.track({}, 1.6, 0.0, nullptr, 0.1);
+  EXPECT_NEAR(out.speed_cap, std::sqrt(2.0 * 2.0 * 0.2), 1e-9);
+  EXPECT_NEAR(out.command.linear, out.speed_cap, 1e-9);
+  // The user walking away at 0.5 m/s raises the cap to sqrt(0.25 + 0.8).
+  FollowController walking(options);
+  walking.addUserPosition({1.7, 0.0});
+  out = walking.track({}, 1.6, 0.5, nullptr, 0.1);
+  EXPECT_NEAR(out.speed_cap, std::sqrt(1.05), 1e-9);
+  EXPECT_NEAR(out.command.linear, out.speed_cap, 1e-9);
+  // Driving to a goal (keep distance 0) it brakes to stand at the goal.
+  FollowController goal(options);
+  goal.addUserPosition({0.5, 0.0});
+  EXPECT_NEAR(goal.track({}, 0.0, 0.0, nullptr, 0.1).speed_cap, std::sqrt(2.0), 1e-9);
+}
+
+// The search goal must be a place the base fits at: trail points at a wall
+// (where a track slid onto the wall's end) are dropped from the newest end.
+TEST(FollowController, TrimsTrailPointsAtWallsFromTheNewestEnd) {
+  FollowController controller;
+  for (double x : {0.5, 1.0, 1.5, 1.8, 1.95}) controller.addUserPosition({x, 0.0});
+  const msg::LaserScan scan = wallAhead(2.0);
+  EXPECT_EQ(controller.trimTrailToClearance({}, &scan, 0.35), 2u);
+  EXPECT_NEAR(controller.lastTrailPoint().x(), 1.5, 1e-9);
+  EXPECT_EQ(controller.trimTrailToClearance({}, nullptr, 0.35), 0u);
+  EXPECT_EQ(controller.trimTrailToClearance({}, &scan, 0.35), 0u);
+}
+
 TEST(FollowController, FollowsTheTrailRoundACorner) {
   FollowController controller;
   // The user walked 3 m along x, then turned left: the robot at the origin

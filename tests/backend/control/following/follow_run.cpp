@@ -47,117 +47,34 @@ FollowMetrics runFollowScenario(const FollowRunOptions& options) {
   m.created = true;
   auto& backend = *created.value();
 
-  std::shared_ptr<const msg::GroundTruth> truth;
-  std::shared_ptr<const msg::Odometry> odom;
-  bool follow_requested = false;
-  bool wrong = false;
-  double lost_at = -1.0;
-  double distance_sum = 0.0;
-  int in_band = 0;
-  int after_request = 0;
-  std::uint32_t last_target = 0;
-  auto s1 = backend.subscribe(topics::kGroundTruth,
-                              [&](const std::shared_ptr<const msg::GroundTruth>& t) { truth = t; });
-  auto s2 = backend.subscribe(topics::kOdometry,
-                              [&](const std::shared_ptr<const msg::Odometry>& o) { odom = o; });
+  control::FollowMetricsRecorder recorder;
+  auto s1 = backend.subscribe(
+      topics::kGroundTruth,
+      [&](const std::shared_ptr<const msg::GroundTruth>& t) { recorder.onGroundTruth(t); });
+  auto s2 = backend.subscribe(
+      topics::kOdometry,
+      [&](const std::shared_ptr<const msg::Odometry>& o) { recorder.onOdometry(o); });
   auto s3 = backend.subscribe(topics::kEvents, [&](const std::shared_ptr<const msg::Event>& e) {
-    const double t = e->header.stamp.toSeconds();
-    m.events.push_back(std::to_string(t) + " " + e->kind + ": " + e->detail);
+    m.events.push_back(std::to_string(e->header.stamp.toSeconds()) + " " + e->kind + ": " +
+                       e->detail);
     if (e->source == "recognition" && e->detail.rfind("enrolled", 0) == 0) m.enrollment = e->detail;
-    if (e->kind == "target_lost" || e->kind == "search_started" || e->kind == "user_reacquired") {
-      m.retracking.push_back(e->kind);
-    }
-    if (e->kind == "target_lost") {
-      ++m.target_lost;
-      lost_at = t;
-    } else if (e->kind == "user_reacquired") {
-      ++m.reacquired;
-      if (lost_at >= 0) m.reacquire_time_max = std::max(m.reacquire_time_max, t - lost_at);
-      lost_at = -1.0;
-    }
+    recorder.onEvent(*e);
   });
-  auto s4 = backend.subscribe(topics::kCommandReply,
-                              [&](const std::shared_ptr<const msg::CommandReply>& r) {
-                                if (r->accepted) follow_requested = true;
+  auto s4 = backend.subscribe(
+      topics::kCommandReply,
+      [&](const std::shared_ptr<const msg::CommandReply>& r) { recorder.onCommandReply(*r); });
+  auto s5 = backend.subscribe(topics::kFollowState,
+                              [&](const std::shared_ptr<const msg::FollowState>& state) {
+                                recorder.onFollowState(*state);
                               });
-  auto s5 = backend.subscribe(topics::kFollowState, [&](const std::shared_ptr<
-                                                        const msg::FollowState>& state) {
-    if (!truth || !odom || !follow_requested) return;
-    const msg::GroundTruthPerson* user = nullptr;
-    for (const auto& p : truth->people) {
-      if (p.is_user) user = &p;
-    }
-    if (user == nullptr) return;
-    const Eigen::Vector2d robot = truth->robot.translation().head<2>();
-    const double d = (user->pose.translation().head<2>() - robot).norm();
-    m.user_distance_min = std::min(m.user_distance_min, d);
-    m.trace.push_back({state->header.stamp.toSeconds(), static_cast<int>(state->state),
-                       state->target_track_id, d, state->linear, state->user_speed,
-                       state->user_in_camera, state->user_in_laser});
-    ++after_request;
-    if (state->target_track_id != 0 && last_target != 0 && state->target_track_id != last_target) {
-      ++m.user_id_switches;
-    }
-    if (state->target_track_id != 0) last_target = state->target_track_id;
-    if (state->state != msg::FollowState::State::kFollowing) return;
-    ++m.following_samples;
-    if (m.first_following_time < 0) m.first_following_time = state->header.stamp.toSeconds();
-    distance_sum += d;
-    if (d >= 1.5 && d <= 2.1) ++in_band;
-    // The followed track in the map frame: map <- base (truth) * base <- odom.
-    if (state->target_track_id == 0) return;
-    const Pose2D map_from_odom = toPose2D(truth->robot).compose(odom->pose.inverse());
-    const Eigen::Vector2d target = map_from_odom.transformPoint({state->target_x, state->target_y});
-    const msg::GroundTruthPerson* nearest = nullptr;
-    double best = 1e9;
-    for (const auto& p : truth->people) {
-      const double dp = (p.pose.translation().head<2>() - target).norm();
-      if (dp < best) {
-        best = dp;
-        nearest = &p;
-      }
-    }
-    if (m.reacquired > 0) {
-      ++m.after_reacquire_samples;
-      if ((user->pose.translation().head<2>() - target).norm() < 0.7) ++m.after_reacquire_on_user;
-    }
-    const bool now_wrong = nearest != nullptr && !nearest->is_user && best < 0.7;
-    if (now_wrong) ++m.wrong_person_samples;
-    if (now_wrong && !wrong) ++m.wrong_person_events;
-    wrong = now_wrong;
-  });
   auto s6 = backend.subscribe(
-      topics::kRecognitionFusion, [&](const std::shared_ptr<const msg::FusionResult>& fusion) {
-        if (!truth) return;
-        for (const auto& person : fusion->people) {
-          bool is_user = false;
-          bool known = false;
-          for (const auto& p : truth->people) {
-            if (p.skeleton_body_id == person.body_id && person.body_id != 0) {
-              is_user = p.is_user;
-              known = true;
-            }
-          }
-          if (!known) continue;
-          if (person.rule_block == "none") {
-            ++m.undecided;
-          } else if (person.accepted) {
-            (is_user ? m.tp : m.fp) += 1;
-          } else {
-            (is_user ? m.fn : m.tn) += 1;
-          }
-        }
-      });
+      topics::kRecognitionFusion,
+      [&](const std::shared_ptr<const msg::FusionResult>& fusion) { recorder.onFusion(*fusion); });
   const Stamp until = options.until > 0
                           ? Stamp::fromSeconds(options.until)
                           : Stamp::fromSeconds(backend.sourceInfo().duration.toSeconds());
   backend.runUntil(until);
-  if (m.following_samples > 0) {
-    m.user_distance_mean = distance_sum / m.following_samples;
-    m.time_in_band_frac = static_cast<double>(in_band) / m.following_samples;
-  }
-  if (after_request > 0)
-    m.following_frac = static_cast<double>(m.following_samples) / after_request;
+  static_cast<control::FollowMetrics&>(m) = recorder.result();
   m.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return m;
@@ -167,10 +84,14 @@ void writeTraceIfRequested(const FollowMetrics& metrics, const std::string& name
   const char* dir = std::getenv("ATTENDANT_FOLLOW_TRACE_DIR");
   if (dir == nullptr || *dir == '\0') return;
   std::ofstream out(std::string(dir) + "/" + name + ".csv");
-  out << "t,state,target,distance,linear,user_speed,in_camera,in_laser\n";
+  out << "t,state,target,distance,linear,user_speed,in_camera,in_laser,robot_x,robot_y,user_x,"
+         "user_y,target_x,target_y,angular,safety_scale,goal_x,goal_y,search_phase\n";
   for (const auto& s : metrics.trace) {
     out << s.t << ',' << s.state << ',' << s.target << ',' << s.distance << ',' << s.linear << ','
-        << s.user_speed << ',' << s.in_camera << ',' << s.in_laser << '\n';
+        << s.user_speed << ',' << s.in_camera << ',' << s.in_laser << ',' << s.robot_x << ','
+        << s.robot_y << ',' << s.user_x << ',' << s.user_y << ',' << s.target_x << ',' << s.target_y
+        << ',' << s.angular << ',' << s.safety_scale << ',' << s.goal_x << ',' << s.goal_y << ','
+        << s.search_phase << '\n';
   }
 }
 

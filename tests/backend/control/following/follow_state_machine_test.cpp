@@ -106,6 +106,33 @@ TEST(FollowStateMachine, SearchDrivesTurnsWaitsAndGivesUp) {
   EXPECT_EQ(machine.state(), K::kTracking);
 }
 
+// The drive to the last position seen must not wait for ever behind a
+// safety stop (a door jamb or a person in the way): it turns to look.
+TEST(FollowStateMachine, SearchDriveBlockedBySafetyStopTurnsAfterTimeout) {
+  FollowSearchOptions options;
+  options.lost_pause = 0.0;
+  options.blocked_timeout = 2.0;
+  FollowStateMachine machine(options);
+  ASSERT_TRUE(machine.handleCommand(kFollowMe, at(0.0, true, true)).accepted);
+  ASSERT_TRUE(machine.update(at(1.0, false, true)));  // lost
+  ASSERT_TRUE(machine.update(at(1.0, false, true)));  // searching
+  FollowInputs in = at(2.0, false, true);
+  in.drive_blocked = true;
+  EXPECT_FALSE(machine.update(in));
+  in.t = 3.5;
+  in.drive_blocked = false;  // the way cleared for a moment: the blocked time restarts
+  EXPECT_FALSE(machine.update(in));
+  in.drive_blocked = true;
+  in.t = 4.0;
+  EXPECT_FALSE(machine.update(in));
+  in.t = 5.9;
+  EXPECT_FALSE(machine.update(in));
+  EXPECT_EQ(machine.searchPhase(), SearchPhase::kDrive);
+  in.t = 6.0;
+  EXPECT_FALSE(machine.update(in));
+  EXPECT_EQ(machine.searchPhase(), SearchPhase::kTurn);
+}
+
 TEST(FollowStateMachine, SearchCommandAndStopFollowing) {
   FollowStateMachine machine;
   ASSERT_TRUE(machine.handleCommand(kFollowMe, at(0.0, true, true)).accepted);

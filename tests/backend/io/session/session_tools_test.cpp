@@ -1,10 +1,7 @@
 // The tools behind attendant-session: info, diff, CSV export, and the
 // executable's exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -13,26 +10,16 @@
 #include "backend/io/session/session_info.h"
 #include "backend/io/session/session_writer.h"
 #include "tests/backend/io/session/sample_session.h"
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 namespace attendant {
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
+using Outcome = testing::CommandOutcome;
 
 Outcome runTool(const std::string& arguments) {
-  const std::string command = std::string(ATTENDANT_SESSION_BIN) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+  return testing::runCommand(ATTENDANT_SESSION_BIN, arguments);
 }
 
 // A session with chosen events and replies, plus some IMU samples.

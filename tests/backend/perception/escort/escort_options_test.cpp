@@ -27,6 +27,12 @@ TEST(EscortOptionsTest, ConfigDefaultsMatchTheStructs) {
   EXPECT_DOUBLE_EQ(face.alpha_color, face0.alpha_color);
   EXPECT_DOUBLE_EQ(face.found_weight_sum, face0.found_weight_sum);
   EXPECT_DOUBLE_EQ(face.z_max, face0.z_max);
+  EXPECT_DOUBLE_EQ(face.skin.hue_deg, face0.skin.hue_deg);
+  EXPECT_DOUBLE_EQ(face.skin.hue_sigma_deg, face0.skin.hue_sigma_deg);
+  EXPECT_DOUBLE_EQ(face.skin.saturation, face0.skin.saturation);
+  EXPECT_DOUBLE_EQ(face.skin.saturation_sigma, face0.skin.saturation_sigma);
+  EXPECT_DOUBLE_EQ(face.skin.value, face0.skin.value);
+  EXPECT_DOUBLE_EQ(face.skin.value_sigma, face0.skin.value_sigma);
   const GestureOptions g = GestureOptions::fromConfig(config);
   const GestureOptions g0;
   EXPECT_DOUBLE_EQ(g.user_min_x, g0.user_min_x);

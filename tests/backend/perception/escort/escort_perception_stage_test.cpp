@@ -130,26 +130,11 @@ TEST(EscortPerceptionStageTest, EachNewGestureIsSentAndARepeatNeedsARelease) {
   EXPECT_NE(h.commands[1].id, h.commands[2].id);
 }
 
-// The simulator textures faces with the grey ORL images, which the default
-// skin model does not match: the user's reference is enrolled from a frame
-// of them looking back, the square around the projected head.
-HsvHistogram enrollFace(EscortSimScene& scene) {
-  const Pose2D chair = EscortSimScene::nominalChair();
-  testing::EscortFrame frame = scene.render({chair.x + 0.05, 0.03, 0.0}, seated(true));
-  const RgbdGeometry geometry = scene.geometry();
-  Eigen::Vector2f px;
-  EXPECT_TRUE(geometry.project(frame.head.cast<float>(), &px));
-  const float depth = geometry.toOptical(frame.head.cast<float>()).z();
-  const int half = static_cast<int>(0.05 * 525.0 / depth);
-  return FaceParticleFilter::histogramOf(
-      frame.images.rgb, cv::Rect(static_cast<int>(px.x()) - half, static_cast<int>(px.y()) - half,
-                                 2 * half + 1, 2 * half + 1));
-}
-
+// The face filter runs on the skin colour model of the default config; the
+// simulated user's face is in the default skin tone.
 TEST(EscortPerceptionStageTest, LookingBackIsGoBackward) {
   StageHarness h(63);
   if (!h.scene().hasFaces()) GTEST_SKIP() << "ORL faces not found under ../shared/data";
-  h.stage().setFaceReference(enrollFace(h.scene()));
   h.run(seated(), 10);
   EXPECT_FALSE(h.faces.back().looking_back) << "weight sum " << h.faces.back().weight_sum;
   EXPECT_TRUE(h.commands.empty());

@@ -1,5 +1,6 @@
 #include "tests/backend/perception/escort/escort_sim_scene.h"
 
+#include "backend/sim/face_texture.h"
 #include "backend/sim/robot_body.h"
 #include "tests/support/test_paths.h"
 
@@ -15,6 +16,20 @@ EscortSimScene::EscortSimScene(std::uint64_t seed, std::vector<sim::BoxObstacle>
   if (!orl.empty()) {
     Result<sim::OrlFaceSet> faces = sim::OrlFaceSet::load(orl, 1);
     if (faces.isOk()) body_.faces = std::move(faces).value();
+  }
+  user_.name = "user";
+  user_.role = sim::PersonRole::kWheelchairUser;
+  user_.upper_color = {150, 40, 40};
+  user_.lower_color = {40, 40, 60};
+  setUserSkin(sim::kDefaultSkinColor);
+}
+
+void EscortSimScene::setUserSkin(const sim::RgbColor& skin) {
+  user_.skin_color = skin;
+  body_.face_textures.clear();
+  if (!body_.faces) return;
+  for (const cv::Mat& grey : body_.faces->images()) {
+    body_.face_textures.push_back(sim::colorizeFace(grey, skin));
   }
 }
 
@@ -33,13 +48,8 @@ EscortFrame EscortSimScene::render(const Pose2D& chair,
   std::vector<sim::VisiblePerson> people;
   EscortFrame out;
   if (user) {
-    sim::VisiblePerson person;
-    person.person_id = 1;
-    person.pose = sim::worldPose(body_, chair, *user);
-    person.appearance.upper = {150, 40, 40};
-    person.appearance.lower = {40, 40, 60};
-    person.appearance.object_id = sim::object_ids::kFirstPerson;
-    person.faces = body_.faces ? &*body_.faces : nullptr;
+    const sim::VisiblePerson person =
+        sim::visiblePerson(1, user_, body_, sim::worldPose(body_, chair, *user));
     out.head = person.pose.joints[static_cast<int>(msg::Joint::kHead)];
     out.hand_right = person.pose.joints[static_cast<int>(msg::Joint::kHandRight)];
     people.push_back(person);

@@ -25,7 +25,8 @@ struct EscortFrame {
 class EscortSimScene {
  public:
   // The robot stands at the world origin facing +x. `boxes` are obstacles;
-  // faces from ../shared/data/faces/orl subject 1 when available.
+  // faces from ../shared/data/faces/orl subject 1 (in the default skin tone)
+  // when available.
   explicit EscortSimScene(std::uint64_t seed, std::vector<sim::BoxObstacle> boxes = {});
 
   // The chair's seat frame in the base frame; the user sits in it when given.
@@ -38,11 +39,15 @@ class EscortSimScene {
     return chair.compose({-sim::RobotBody::kGripBarBehindSeat, 0.0, 0.0});
   }
   perception::RgbdGeometry geometry() const;
+  // The user's skin tone (face texture, neck, forearms); default
+  // sim::kDefaultSkinColor.
+  void setUserSkin(const sim::RgbColor& skin);
   bool hasFaces() const { return body_.faces.has_value(); }
 
  private:
   sim::Scenario scenario_;
   std::unique_ptr<sim::CameraRig> rig_;
+  sim::PersonSpec user_;  // default skin and hair colours
   sim::PersonBody body_;
   std::int64_t frame_ = 0;
 };

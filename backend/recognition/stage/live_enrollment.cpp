@@ -1,0 +1,307 @@
+#include "backend/recognition/stage/live_enrollment.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "backend/core/logging.h"
+#include "backend/recognition/enrollment/enrollment_store.h"
+
+namespace attendant::recognition {
+namespace {
+
+using State = msg::EnrollmentStatus::State;
+
+constexpr std::size_t kMaxNameLength = 64;
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+// A name the store and every console can show: printable, one line, short.
+std::optional<std::string> nameProblem(const std::string& name) {
+  if (name.empty()) return "ENROLL_START needs the person's name as its argument";
+  if (name.size() > kMaxNameLength) {
+    return "the name is " + std::to_string(name.size()) + " bytes long; at most " +
+           std::to_string(kMaxNameLength) + " are allowed";
+  }
+  if (std::any_of(name.begin(), name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    return std::string("the name has control characters");
+  }
+  return std::nullopt;
+}
+
+// The user `id` names: the store's numeric id, or else the name.
+std::optional<EnrolledUserInfo> findUser(const std::vector<EnrolledUserInfo>& users,
+                                         const std::string& id) {
+  const bool numeric =
+      !id.empty() && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
+  for (const EnrolledUserInfo& u : users) {
+    if (numeric && std::to_string(u.id) == id) return u;
+  }
+  for (const EnrolledUserInfo& u : users) {
+    if (u.name == id) return u;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+LiveEnrollmentOptions LiveEnrollmentOptions::fromConfig(const Config& config) {
+  LiveEnrollmentOptions o;
+  o.capture_frames = static_cast<int>(config.getInt("enrollment.capture_frames"));
+  o.store_path = config.getString("enrollment.store_path");
+  o.quality = EnrollmentQuality::fromConfig(config);
+  return o;
+}
+
+std::string describeEnrollment(const EnrollmentReport& r) {
+  char text[400];
+  std::snprintf(text, sizeof(text),
+                "enrolled '%s': %d face, %d skeleton samples, %d dress joints from %d frames "
+                "(%d rejected); validation face FAR %.3f FRR %.3f (%d/%d), upper body FAR %.3f "
+                "FRR %.3f (%d/%d)",
+                r.name.c_str(), r.face_samples, r.skeleton_samples, r.dress_joints, r.frames_seen,
+                r.frames_rejected, r.face.far, r.face.frr, r.face.genuine, r.face.impostor,
+                r.body.far, r.body.frr, r.body.genuine, r.body.impostor);
+  return text;
+}
+
+LiveEnrollment::LiveEnrollment(Bus& bus, LiveEnrollmentOptions options, Rng rng)
+    : bus_(bus), options_(std::move(options)), rng_(rng) {}
+
+LiveEnrollment::~LiveEnrollment() = default;
+
+void LiveEnrollment::setTools(const ObservationExtractor* extractor,
+                              const UserModelTraining* training) {
+  extractor_ = extractor;
+  training_ = training;
+}
+
+void LiveEnrollment::reply(const msg::Command& command, bool accepted, const std::string& reason) {
+  bus_.publish(topics::kCommandReply, msg::CommandReply{command.id, accepted, reason,
+                                                        msg::enrollmentStateName(status_.state)});
+}
+
+void LiveEnrollment::publishStatus(Stamp stamp) {
+  msg::EnrollmentStatus status = status_;
+  status.header.stamp = stamp;
+  bus_.publish(topics::kEnrollmentStatus, std::move(status));
+}
+
+void LiveEnrollment::publishEvent(Stamp stamp, const std::string& detail) {
+  msg::Event event;
+  event.header.stamp = stamp;
+  event.kind = "enrollment";
+  event.detail = detail;
+  event.source = "recognition";
+  bus_.publish(topics::kEvents, std::move(event));
+}
+
+Result<std::unique_ptr<EnrollmentStore>> LiveEnrollment::openStore() const {
+  if (options_.store_path.empty()) {
+    return failedPrecondition("no enrollment store is configured (enrollment.store_path)");
+  }
+  return EnrollmentStore::open(options_.store_path);
+}
+
+std::optional<std::string> LiveEnrollment::handle(Stamp now, const msg::Command& command) {
+  switch (command.kind) {
+    case ::attendant::Command_Kind_ENROLL_START:
+      start(now, command);
+      return std::nullopt;
+    case ::attendant::Command_Kind_ENROLL_CANCEL:
+      cancel(now, command);
+      return std::nullopt;
+    case ::attendant::Command_Kind_ENROLL_DELETE:
+      return remove(now, command);
+    default:
+      return std::nullopt;
+  }
+}
+
+void LiveEnrollment::start(Stamp now, const msg::Command& command) {
+  const std::string name = trimmed(command.argument);
+  if (auto problem = nameProblem(name)) return reply(command, false, *problem);
+  if (session_) {
+    return reply(command, false,
+                 "already enrolling '" + status_.person + "' (" +
+                     std::to_string(status_.frames_seen) + "/" +
+                     std::to_string(status_.frames_target) + " frames); ENROLL_CANCEL it first");
+  }
+  if (extractor_ == nullptr || training_ == nullptr) {
+    return reply(command, false, "enrollment is unavailable: no face detector");
+  }
+  if (!options_.store_path.empty()) {
+    // Refused now rather than after the capture: a taken name or an
+    // unreadable store would only fail at the end.
+    auto store = openStore();
+    if (!store.isOk()) return reply(command, false, store.status().message());
+    auto users = store.value()->listUsers();
+    if (!users.isOk()) return reply(command, false, users.status().message());
+    for (const EnrolledUserInfo& u : users.value()) {
+      if (u.name == name) {
+        return reply(command, false,
+                     "user '" + name + "' is already enrolled (id " + std::to_string(u.id) +
+                         "); ENROLL_DELETE it first or choose another name");
+      }
+    }
+  }
+  session_ = std::make_unique<EnrollmentSession>(name, *extractor_, options_.quality);
+  session_->lockPerson();
+  status_ = msg::EnrollmentStatus{};
+  status_.state = State::kCapturing;
+  status_.command_id = command.id;
+  status_.person = name;
+  status_.frames_target = options_.capture_frames;
+  status_.detail = "capturing " + std::to_string(options_.capture_frames) + " frames of '" + name +
+                   "': stand in front of the camera, face it, then step back";
+  reply(command, true,
+        "enrolling '" + name + "': capturing " + std::to_string(options_.capture_frames) +
+            " camera frames" +
+            (options_.store_path.empty() ? " (not stored: no enrollment.store_path)"
+                                         : " into '" + options_.store_path + "'"));
+  publishStatus(now);
+  publishEvent(now, status_.detail);
+}
+
+void LiveEnrollment::cancel(Stamp now, const msg::Command& command) {
+  if (!session_) return reply(command, false, "no enrollment is in progress");
+  const std::string detail = "enrollment of '" + status_.person + "' cancelled after " +
+                             std::to_string(status_.frames_seen) + " frames; nothing was stored";
+  session_.reset();
+  status_.state = State::kIdle;
+  status_.command_id = command.id;
+  status_.detail = detail;
+  reply(command, true, detail);
+  publishStatus(now);
+  publishEvent(now, detail);
+}
+
+std::optional<std::string> LiveEnrollment::remove(Stamp now, const msg::Command& command) {
+  const std::string id = trimmed(command.argument);
+  if (id.empty()) {
+    reply(command, false, "ENROLL_DELETE needs the user's id (or name) as its argument");
+    return std::nullopt;
+  }
+  auto store = openStore();
+  if (!store.isOk()) {
+    reply(command, false, "cannot delete user '" + id + "': " + store.status().message());
+    return std::nullopt;
+  }
+  auto users = store.value()->listUsers();
+  if (!users.isOk()) {
+    reply(command, false, users.status().message());
+    return std::nullopt;
+  }
+  const auto user = findUser(users.value(), id);
+  if (!user) {
+    reply(command, false,
+          "no user '" + id + "' in '" + options_.store_path + "' (" +
+              std::to_string(users.value().size()) + " enrolled)");
+    return std::nullopt;
+  }
+  if (Status s = store.value()->deleteUser(user->name); !s.isOk()) {
+    reply(command, false, s.message());
+    return std::nullopt;
+  }
+  const std::string detail = "deleted user " + std::to_string(user->id) + " '" + user->name +
+                             "' and all of their biometric data";
+  reply(command, true, detail);
+  publishEvent(now, detail);
+  return user->name;
+}
+
+void LiveEnrollment::fail(Stamp stamp, const std::string& why) {
+  status_.state = State::kFailed;
+  status_.detail = "enrollment of '" + status_.person + "' failed: " + why;
+  moduleLogger("recognition")->warn("{}", status_.detail);
+  publishStatus(stamp);
+  publishEvent(stamp, status_.detail);
+}
+
+std::optional<LiveEnrollment::Trained> LiveEnrollment::addFrame(const msg::RawImage& color,
+                                                                const msg::Skeletons& skeletons) {
+  if (!session_) return std::nullopt;
+  const Stamp stamp = skeletons.header.stamp;
+  session_->addFrame(color, skeletons);
+  status_.frames_seen = session_->framesSeen();
+  status_.frames_rejected = session_->framesRejected();
+  status_.last_rejection = session_->lastRejection();
+  status_.face_samples = session_->faceSamples();
+  status_.skeleton_samples = session_->skeletonSamples();
+  if (auto body = session_->personId()) status_.body_id = *body;
+  if (status_.frames_seen < options_.capture_frames) {
+    status_.detail = "capturing '" + status_.person + "': " + std::to_string(status_.frames_seen) +
+                     "/" + std::to_string(status_.frames_target) + " frames";
+    publishStatus(stamp);
+    return std::nullopt;
+  }
+  return finish(stamp);
+}
+
+std::optional<LiveEnrollment::Trained> LiveEnrollment::finish(Stamp stamp) {
+  const std::unique_ptr<EnrollmentSession> session = std::move(session_);
+  status_.state = State::kTraining;
+  status_.detail = "training the model of '" + status_.person + "' on " +
+                   std::to_string(status_.face_samples) + " face and " +
+                   std::to_string(status_.skeleton_samples) + " skeleton samples";
+  publishStatus(stamp);
+  // The capture's last stamp: the same scenario and seed give the same store rows.
+  const EnrollmentSamples samples = session->finish(stamp.ns(), true);
+  auto trained = trainUserModel(samples, *training_, rng_);
+  if (!trained.isOk()) {
+    fail(stamp, trained.status().message());
+    return std::nullopt;
+  }
+  Trained out;
+  out.report = trained.value().report;
+  out.report.frames_seen = session->framesSeen();
+  out.report.frames_rejected = session->framesRejected();
+  out.model = std::move(trained.value().model);
+  status_.user_id = 0;
+  if (!options_.store_path.empty()) {
+    // Samples and model in the store before the model is used: a user the
+    // store does not hold would be lost on restart.
+    auto store = openStore();
+    if (!store.isOk()) {
+      fail(stamp, store.status().message());
+      return std::nullopt;
+    }
+    if (Status s = store.value()->addUser(samples); !s.isOk()) {
+      fail(stamp, s.message());
+      return std::nullopt;
+    }
+    const ModelRecord record{kUserModelKind, kUserModelFormatVersion,
+                             userModelParams(*training_, samples),
+                             out.model->serialize(out.report)};
+    if (Status s = store.value()->putModel(samples.name, record); !s.isOk()) {
+      // Samples without a model are retrained on the next load; keep the
+      // store consistent with what this reports all the same.
+      (void)store.value()->deleteUser(samples.name);
+      fail(stamp, s.message());
+      return std::nullopt;
+    }
+    if (auto users = store.value()->listUsers(); users.isOk()) {
+      if (auto user = findUser(users.value(), samples.name)) status_.user_id = user->id;
+    }
+  }
+  status_.state = State::kDone;
+  status_.face_far = out.report.face.far;
+  status_.face_frr = out.report.face.frr;
+  status_.body_far = out.report.body.far;
+  status_.body_frr = out.report.body.frr;
+  status_.detail = describeEnrollment(out.report) +
+                   (status_.user_id != 0 ? "; stored as user " + std::to_string(status_.user_id)
+                                         : "; not stored");
+  moduleLogger("recognition")
+      ->info("{}; trained in {:.0f} ms", status_.detail, trained.value().elapsed_ms);
+  publishStatus(stamp);
+  publishEvent(stamp, status_.detail);
+  return out;
+}
+
+}  // namespace attendant::recognition

@@ -1,0 +1,17 @@
+// Runs one of the project's executables the way a user would, for the CLI
+// tests: exit code and everything it printed.
+#pragma once
+
+#include <string>
+
+namespace attendant::testing {
+
+struct CommandOutcome {
+  int exit_code = -1;  // -1 when it could not run or did not exit normally
+  std::string output;  // stdout and stderr together
+};
+
+// `program arguments` through the shell (arguments are shell words).
+CommandOutcome runCommand(const std::string& program, const std::string& arguments);
+
+}  // namespace attendant::testing
