@@ -180,38 +180,12 @@ TEST(BackendCliTest, FollowingScenarioSummaryHasFollowingMetrics) {
             static_cast<std::size_t>(m["target_lost_count"].get<double>()));
 }
 
-// A short escort run (camera at 10 Hz to keep it quick): the seated user
-// points forward at 1 s and raises a hand at 3 s.
-constexpr char kShortEscort[] = R"(name: cli_escort
-seed: 5
-duration: 4.5
-robot: {type: humanoid_wheelchair, pose: [0, 0, 0], max_linear_speed: 0.3,
-        max_angular_speed: 0.3, max_linear_accel: 0.3}
-map:
-  walls:
-    - {from: [-3, -3], to: [12, -3]}
-    - {from: [-3, 3], to: [12, 3]}
-sensors:
-  camera: {rate: 10}
-people:
-  - name: user
-    role: wheelchair_user
-    face: 3
-    body: 2
-    upper_color: [60, 100, 170]
-    lower_color: [40, 40, 40]
-    script:
-      - {at: 1, do: point, direction: FORWARD, duration: 1.5}
-      - {at: 3, do: raise_hand, duration: 1.2}
-)";
-
 TEST(BackendCliTest, EscortSummaryScoresTheScriptedGestures) {
   ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
-  const std::string dir = testing::scratchDir("BackendCliTest_Escort");
-  const std::string yaml = dir + "/cli_escort.yaml";
-  std::ofstream(yaml) << kShortEscort;
-  const std::string json = dir + "/summary.json";
-  const Outcome run = runBackend("--scenario " + yaml + " --summary-json " + json);
+  // The first 7 s: the user points forward at 1 s and raises a hand at 6 s.
+  const std::string json = testing::scratchDir("BackendCliTest_Escort") + "/summary.json";
+  const Outcome run = runBackend("--scenario " + scenario("wheelchair_gestures") +
+                                 " --duration 7 --summary-json " + json);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json summary = readJson(json);
   const nlohmann::json& m = summary["metrics"];

@@ -10,9 +10,18 @@
 #include "backend/sim/robot_body.h"
 #include "backend/sim/scenario_loader.h"
 #include "tests/backend/control/escort/escort_run.h"
+#include "tests/support/test_paths.h"
 
 namespace attendant::control {
 namespace {
+
+// The seated user instructs by gesture only; no operator commands.
+sim::Scenario gesturesScenario() {
+  auto scenario = sim::loadScenarioFile(attendant::testing::sourceDir() +
+                                        "/sessions/scenarios/wheelchair_gestures.yaml");
+  EXPECT_TRUE(scenario.isOk()) << scenario.status().toString();
+  return scenario.value();
+}
 
 sim::Scenario parse(const char* yaml) {
   auto scenario = sim::parseScenario(yaml, "escort_outcome_test.yaml");
@@ -20,34 +29,8 @@ sim::Scenario parse(const char* yaml) {
   return scenario.value();
 }
 
-// The seated user instructs by gesture only; no operator commands.
-const char* kGestures = R"(name: escort_gestures
-seed: 5
-duration: 15
-robot: {type: humanoid_wheelchair, pose: [0, 0, 0], max_linear_speed: 0.3,
-        max_angular_speed: 0.3, max_linear_accel: 0.3}
-map:
-  walls:
-    - {from: [-3, -3], to: [12, -3]}
-    - {from: [-3, 3], to: [12, 3]}
-sensors:
-  camera: {rate: 10}
-people:
-  - name: user
-    role: wheelchair_user
-    face: 3
-    body: 2
-    upper_color: [60, 100, 170]
-    lower_color: [40, 40, 40]
-    script:
-      - {at: 1, do: point, direction: FORWARD, duration: 2}
-      - {at: 6, do: raise_hand, duration: 1.5}
-      - {at: 8.5, do: point, direction: LEFT, duration: 2}
-      - {at: 12, do: point, direction: RIGHT, duration: 2}
-)";
-
 TEST(EscortOutcomeTest, PointingGesturesDriveTheWheelchairAndARaisedHandStopsIt) {
-  const testing::Run run = testing::runEscortScenario(parse(kGestures), 15.0);
+  const testing::Run run = testing::runEscortScenario(gesturesScenario(), 15.0);
   // Every scripted gesture is recognised within 1 s of its start, in order,
   // and sent once as the matching command.
   const double forward = run.firstGesture(msg::GestureKind::kGoForward, 1.0);
