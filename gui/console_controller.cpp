@@ -12,6 +12,7 @@
 #include "gui/image_adapter.h"
 #include "gui/main_window.h"
 #include "gui/parameter_adapter.h"
+#include "gui/qt_text.h"
 #include "gui/recognition_adapter.h"
 #include "gui/scene_feeder.h"
 #include "gui/skeleton_adapter.h"
@@ -34,8 +35,6 @@ namespace {
 // picked up at this period.
 constexpr qint64 kParameterSyncMs = 1000;
 const char kIssuer[] = "console";
-
-QString qs(const std::string& text) { return QString::fromStdString(text); }
 
 }  // namespace
 
@@ -165,7 +164,6 @@ void ConsoleController::refresh() {
     window_.enrollmentPanel()->setProgress(enrollmentProgress(*status));
   }
   for (const auto& event : frame.events) {
-    // Behaviours that log their own transitions get no second copy from here.
     if (event->kind == "state") backend_reports_states_ = true;
     if (event->kind == "connection_lost" || event->kind == "connection_restored") {
       onLinkEvent(*event);
@@ -203,7 +201,9 @@ void ConsoleController::handleStates(const BridgeFrame& frame) {
     }
     if (!state_.isEmpty() && name != state_) {
       window_.behaviorView()->addTransition(t, state_, name, qs(state->reason));
-      if (!session_event_log_)
+      // Behaviours that log their own transitions ("state" events) get no
+      // second row from here.
+      if (!session_event_log_ && !backend_reports_states_)
         window_.eventLog()->append(
             {t, "state", behavior,
              QString("%1 \u2192 %2: %3").arg(state_, name, qs(state->reason))});

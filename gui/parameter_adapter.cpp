@@ -1,6 +1,7 @@
 #include "gui/parameter_adapter.h"
 
 #include "backend/core/config/config_sources.h"
+#include "gui/qt_text.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -25,8 +26,6 @@ widgets::ParameterInfo::Type infoType(ParamType type) {
   }
   return widgets::ParameterInfo::Type::kString;
 }
-
-QString qs(const std::string& text) { return QString::fromStdString(text); }
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "backend/runtime/backend.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "gui/qt_text.h"
 #include "gui/status_adapters.h"
 #include "widgets/command_pad.h"
 #include "widgets/event_log_view.h"
@@ -20,8 +21,6 @@ namespace {
 
 constexpr int kPollMs = 50;
 constexpr int kMessageMs = 4000;
-
-QString qs(const std::string& text) { return QString::fromStdString(text); }
 
 }  // namespace
 

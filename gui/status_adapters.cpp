@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "gui/qt_text.h"
+
 namespace attendant::gui {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
-
-QString qs(const std::string& text) { return QString::fromStdString(text); }
 
 }  // namespace
 

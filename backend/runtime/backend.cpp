@@ -160,7 +160,6 @@ std::uint64_t Backend::sendCommand(msg::CommandKind kind, msg::CommandSource sou
 }
 
 Status Backend::setParameter(const std::string& key, const std::string& value_text) {
-  Config updated;
   {
     std::lock_guard<std::mutex> lock(config_mutex_);
     const ParamSpec* spec = config_.schema().find(key);
@@ -172,11 +171,19 @@ Status Backend::setParameter(const std::string& key, const std::string& value_te
     Config candidate = config_;
     Status status = candidate.set(key, value_text, "parameter");
     if (!status.isOk()) return status;
-    // A mirrored backend decides; the local copy follows only what it took.
-    if (auto forwarded = source_->forwardParameter(key, value_text)) {
-      if (!forwarded->isOk()) return *forwarded;
-    }
-    config_ = candidate;
+  }
+  // A mirrored backend decides (a network round trip, so not under the
+  // lock); the local copy follows only what it took.
+  if (auto forwarded = source_->forwardParameter(key, value_text)) {
+    if (!forwarded->isOk()) return *forwarded;
+  }
+  Config updated;
+  {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    Config next = config_;
+    Status status = next.set(key, value_text, "parameter");
+    if (!status.isOk()) return status;
+    config_ = next;
     updated = config_;
   }
   pipeline_->applyConfig(updated);

@@ -104,7 +104,7 @@ Result<Config> RemoteSource::remoteConfig() const {
 RemoteLinkStats RemoteSource::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   RemoteLinkStats stats = stats_;
-  stats.link_up = SteadyClock::now() - last_telemetry_ < toSteady(options_.link_timeout);
+  stats.link_up = linkUp();
   return stats;
 }
 

@@ -95,7 +95,7 @@ class RemoteSource final : public Source {
   void expireRequests(std::chrono::steady_clock::time_point now);
   void readTelemetry();
   void enqueue(RemoteRequest request, ReplyHandler on_reply);
-  bool linkUp() const;
+  bool linkUp() const;  // with mutex_ held
   void publishLinkChange(Bus& bus, bool up);
 
   const Endpoint endpoint_;
