@@ -6,14 +6,19 @@ qt5_add_resources(console_resources ${PROJECT_SOURCE_DIR}/resources/console/cons
 
 add_library(attendant_gui_lib STATIC
   backend_bridge.cpp
+  camera_overlay_feeder.cpp
+  camera_projection.cpp
   command_catalog.cpp
   console_app.cpp
   console_controller.cpp
   console_options.cpp
   console_recorder.cpp
+  dress_patch_adapter.cpp
   enrollment_adapter.cpp
+  escort_overlay_adapter.cpp
   image_adapter.cpp
   main_window.cpp
+  membership_adapter.cpp
   parameter_adapter.cpp
   remote_connection.cpp
   recognition_adapter.cpp

@@ -26,6 +26,9 @@ struct BackendBridge::Inbox {
   LatestSlot<msg::ParticleSet> wheelchair_particles;
   LatestSlot<msg::ParticleSet> face_particles;
   LatestSlot<msg::FollowState> follow;
+  LatestSlot<msg::FaceEstimate> face;
+  LatestSlot<msg::Gesture> gesture;
+  LatestSlot<msg::ObstacleEstimate> obstacle;
   BoundedQueue<msg::BehaviorState> states{kEventCapacity};
   BoundedQueue<msg::Event> events{kEventCapacity};
   BoundedQueue<msg::Speech> speech{kEventCapacity};
@@ -97,6 +100,7 @@ BackendBridge::BackendBridge(Backend& backend) : inbox_(std::make_shared<Inbox>(
              in.enrollment.push(m);
            }));
   subscribeScene(backend);
+  subscribeOverlays(backend);
 }
 
 BackendBridge::~BackendBridge() = default;
@@ -121,6 +125,20 @@ void BackendBridge::subscribeScene(Backend& backend) {
            [](Inbox& in, const std::shared_ptr<const msg::FollowState>& m) { in.follow.put(m); }));
 }
 
+void BackendBridge::subscribeOverlays(Backend& backend) {
+  subscriptions_.push_back(
+      into(backend, topics::kFace, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::FaceEstimate>& m) { in.face.put(m); }));
+  subscriptions_.push_back(
+      into(backend, topics::kGesture, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::Gesture>& m) { in.gesture.put(m); }));
+  subscriptions_.push_back(
+      into(backend, topics::kObstacle, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::ObstacleEstimate>& m) {
+             in.obstacle.put(m);
+           }));
+}
+
 BridgeFrame BackendBridge::take() {
   BridgeFrame frame;
   frame.color = inbox_->color.take();
@@ -136,6 +154,9 @@ BridgeFrame BackendBridge::take() {
   frame.wheelchair_particles = inbox_->wheelchair_particles.take();
   frame.face_particles = inbox_->face_particles.take();
   frame.follow = inbox_->follow.take();
+  frame.face = inbox_->face.take();
+  frame.gesture = inbox_->gesture.take();
+  frame.obstacle = inbox_->obstacle.take();
   frame.states = inbox_->states.drain();
   frame.events = inbox_->events.drain();
   frame.speech = inbox_->speech.drain();

@@ -36,6 +36,10 @@ struct BridgeFrame {
   std::shared_ptr<const msg::ParticleSet> wheelchair_particles;
   std::shared_ptr<const msg::ParticleSet> face_particles;
   std::shared_ptr<const msg::FollowState> follow;
+  // For the camera overlays (with the wheelchair and particles above).
+  std::shared_ptr<const msg::FaceEstimate> face;
+  std::shared_ptr<const msg::Gesture> gesture;
+  std::shared_ptr<const msg::ObstacleEstimate> obstacle;
   std::vector<std::shared_ptr<const msg::BehaviorState>> states;
   std::vector<std::shared_ptr<const msg::Event>> events;
   std::vector<std::shared_ptr<const msg::Speech>> speech;
@@ -63,6 +67,8 @@ class BackendBridge {
  private:
   // The 3D scene's topics (people, wheelchair, particles, follow state).
   void subscribeScene(Backend& backend);
+  // The escort estimates only the camera overlays draw (face, gesture, obstacle).
+  void subscribeOverlays(Backend& backend);
 
   std::shared_ptr<Inbox> inbox_;
   std::vector<Subscription> subscriptions_;

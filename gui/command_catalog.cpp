@@ -1,9 +1,23 @@
 #include "gui/command_catalog.h"
 
+#include "backend/control/escort/escort_state_graph.h"
 #include "backend/control/escort/escort_state_machine.h"
+#include "backend/control/following/follow_state_graph.h"
 #include "backend/msgs/following_msgs.h"
 
 namespace attendant::gui {
+namespace {
+
+QVector<widgets::StateDiagramEdge> toDiagram(const control::StateGraph& graph) {
+  QVector<widgets::StateDiagramEdge> edges;
+  for (const control::StateEdge& e : graph) {
+    edges.append({QString::fromStdString(e.from), QString::fromStdString(e.to),
+                  QString::fromStdString(e.trigger)});
+  }
+  return edges;
+}
+
+}  // namespace
 
 QVector<widgets::CommandButtonSpec> consoleCommands() {
   using K = msg::CommandKind;
@@ -50,6 +64,16 @@ QStringList behaviorStates(const QString& behavior) {
     }
   }
   return states;
+}
+
+QVector<widgets::StateDiagramEdge> behaviorEdges(const QString& behavior) {
+  // Explored once per behaviour: the machines do not change while running.
+  static const QVector<widgets::StateDiagramEdge> kEscort = toDiagram(control::escortStateGraph());
+  static const QVector<widgets::StateDiagramEdge> kFollowing =
+      toDiagram(control::followStateGraph());
+  if (behavior == "escort") return kEscort;
+  if (behavior == "following") return kFollowing;
+  return {};
 }
 
 }  // namespace attendant::gui

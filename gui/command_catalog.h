@@ -8,6 +8,7 @@
 
 #include "backend/msgs/operation_msgs.h"
 #include "widgets/command_pad.h"
+#include "widgets/state_diagram.h"
 
 namespace attendant::gui {
 
@@ -18,5 +19,8 @@ bool commandKindFromName(const QString& name, msg::CommandKind* kind);
 // The states of a behaviour's machine in display order; empty if unknown
 // (the behaviour view then lists states as they are reported).
 QStringList behaviorStates(const QString& behavior);
+// The machine's transitions, explored from the backend's own state machine
+// (control/*/..._state_graph.h); empty if unknown.
+QVector<widgets::StateDiagramEdge> behaviorEdges(const QString& behavior);
 
 }  // namespace attendant::gui

@@ -5,12 +5,15 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
+#include "backend/core/logging.h"
 #include "backend/io/transport/lease_book.h"
 #include "backend/runtime/backend.h"
+#include "gui/camera_overlay_feeder.h"
 #include "gui/command_catalog.h"
 #include "gui/enrollment_adapter.h"
 #include "gui/image_adapter.h"
 #include "gui/main_window.h"
+#include "gui/membership_adapter.h"
 #include "gui/parameter_adapter.h"
 #include "gui/qt_text.h"
 #include "gui/recognition_adapter.h"
@@ -25,6 +28,7 @@
 #include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
+#include "widgets/membership_panel.h"
 #include "widgets/parameter_panel.h"
 #include "widgets/recognition_view.h"
 
@@ -45,11 +49,23 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
       window_(window),
       source_title_(source_title),
       bridge_(backend),
-      scene_(std::make_unique<SceneFeeder>(backend.config(), backend.sourceInfo().behavior)) {
+      scene_(std::make_unique<SceneFeeder>(backend.config(), backend.sourceInfo().behavior)),
+      overlays_(
+          std::make_unique<CameraOverlayFeeder>(backend.config(), backend.sourceInfo().behavior)) {
   window_.setSourceTitle(source_title_);
+  auto fuzzy =
+      recognition::FuzzyFusion::load(recognition::FuzzyFusionOptions::fromConfig(backend.config()));
+  if (fuzzy.isOk()) {
+    fuzzy_sets_ = std::move(fuzzy).value();
+    window_.membershipPanel()->setVariables(membershipVariables(*fuzzy_sets_));
+    window_.membershipPanel()->setThreshold(recognition::kUserScoreOutput,
+                                            fuzzy_sets_->acceptThreshold());
+  } else {
+    moduleLogger("console")->warn("no fuzzy sets to draw: {}", fuzzy.status().message());
+  }
   window_.parameterPanel()->setParameters(parameterInfos(backend_.config()));
   const QString behavior = qs(backend_.sourceInfo().behavior);
-  window_.behaviorView()->setStates(behavior, behaviorStates(behavior));
+  window_.behaviorView()->setMachine(behavior, behaviorStates(behavior), behaviorEdges(behavior));
 
   connect(window_.commandPad(), &widgets::CommandPad::commandRequested, this,
           [this](const QString& kind) { sendCommand(kind); });
@@ -147,6 +163,9 @@ void ConsoleController::refresh() {
     window_.recognitionView()->setPeople(personScores(*frame.scores, fusion_.get()),
                                          fusion_ ? fusion_->accept_threshold : 0.75);
     window_.cameraView()->setLayer(faceLayer(*frame.scores));
+    for (const auto& [variable, markers] : membershipMarkers(*frame.scores, fusion_.get())) {
+      window_.membershipPanel()->setMarkers(variable, markers);
+    }
   }
   if (frame.skeletons) {
     const auto camera = CameraProjection::kinectFor(image_width_, image_height_);
@@ -155,6 +174,7 @@ void ConsoleController::refresh() {
       window_.cameraView()->setLayer(layer);
     }
   }
+  overlays_->feed(frame, image_width_, image_height_, *window_.cameraView());
   scene_->feed(frame, *window_.sceneView());
   for (const auto& sample : frame.attitude) {
     window_.attitudeView()->addSample(attitudeSample(*sample));
@@ -196,7 +216,8 @@ void ConsoleController::handleStates(const BridgeFrame& frame) {
     const QString name = qs(state->state);
     const double t = state->header.stamp.toSeconds();
     if (behavior != behavior_) {
-      window_.behaviorView()->setStates(behavior, behaviorStates(behavior));
+      window_.behaviorView()->setMachine(behavior, behaviorStates(behavior),
+                                         behaviorEdges(behavior));
       window_.showViewsFor(behavior);
     }
     if (!state_.isEmpty() && name != state_) {
@@ -222,6 +243,7 @@ void ConsoleController::forgetBehaviorState() {
   state_.clear();
   // The plots run forward in time; after a jump they start again.
   window_.attitudeView()->clear();
+  overlays_->clear(*window_.cameraView());
 }
 
 void ConsoleController::handleReplies(const BridgeFrame& frame) {

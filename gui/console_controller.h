@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 
+#include "backend/recognition/fusion/fuzzy_fusion.h"
 #include "gui/backend_bridge.h"
 
 namespace attendant {
@@ -22,6 +23,7 @@ class Backend;
 
 namespace attendant::gui {
 
+class CameraOverlayFeeder;
 class MainWindow;
 class SceneFeeder;
 
@@ -62,7 +64,8 @@ class ConsoleController : public QObject {
   // not appended again.
   void setSessionEventLog(bool preloaded) { session_event_log_ = preloaded; }
   // After a seek: the next state is the state at the new time, not a
-  // transition from the state before the jump.
+  // transition from the state before the jump; the camera overlays are
+  // emptied until the messages at the new time arrive.
   void forgetBehaviorState();
   // GUI-thread work of the last refresh, ms.
   double lastRefreshMs() const { return last_refresh_ms_; }
@@ -85,6 +88,10 @@ class ConsoleController : public QObject {
   QString source_title_;
   BackendBridge bridge_;
   std::unique_ptr<SceneFeeder> scene_;
+  std::unique_ptr<CameraOverlayFeeder> overlays_;
+  // The fusion's rule file, loaded here only to draw its fuzzy sets; null
+  // when it cannot be loaded (the panel then stays empty).
+  std::unique_ptr<recognition::FuzzyFusion> fuzzy_sets_;
   QTimer timer_;
   QElapsedTimer since_sync_;
   QMap<std::uint64_t, QString> pending_commands_;  // id -> kind name

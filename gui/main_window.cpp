@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -20,6 +21,7 @@
 #include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
+#include "widgets/membership_panel.h"
 #include "widgets/parameter_panel.h"
 #include "widgets/recognition_view.h"
 #include "widgets/scene3d_view.h"
@@ -46,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent)
       attitude_(new widgets::AttitudeMonitorView(this)),
       diagnostics_(new widgets::DiagnosticsBar(this)),
       recognition_(new widgets::RecognitionView(this)),
+      membership_(new widgets::MembershipPanel(this)),
       gait_(new widgets::GaitView(this)),
       enrollment_(new widgets::EnrollmentPanel(this)),
       timeline_(new widgets::TimelineWidget(this)) {
@@ -77,8 +80,14 @@ MainWindow::MainWindow(QWidget* parent)
       addDock("behaviorDock", tr("Behaviour"), behavior_, Qt::RightDockWidgetArea);
   QDockWidget* parameters =
       addDock("parameterDock", tr("Parameters"), parameters_, Qt::RightDockWidgetArea);
+  // The scores per person above the fuzzy sets their inputs fall in.
+  auto* recognition_pane = new QSplitter(Qt::Vertical, this);
+  recognition_pane->addWidget(recognition_);
+  recognition_pane->addWidget(membership_);
+  recognition_pane->setStretchFactor(0, 1);
+  recognition_pane->setStretchFactor(1, 1);
   QDockWidget* recognition =
-      addDock("recognitionDock", tr("Recognition"), recognition_, Qt::RightDockWidgetArea);
+      addDock("recognitionDock", tr("Recognition"), recognition_pane, Qt::RightDockWidgetArea);
   QDockWidget* enrollment =
       addDock("enrollmentDock", tr("Enrollment"), enrollment_, Qt::RightDockWidgetArea);
   QDockWidget* commands = addDock("commandDock", tr("Commands"), pad_, Qt::RightDockWidgetArea);
@@ -210,6 +219,12 @@ void MainWindow::setReviewMode(bool review) {
   review_ = review;
   timeline_dock_->setVisible(review);
   record_->setEnabled(!review);
+  // Enrollment captures the person in front of a live camera; a replayed
+  // session has no one to capture (its user model is fixed by the recording).
+  enrollment_->setEnabled(!review);
+  enrollment_->setToolTip(review ? tr("Enrollment needs a live robot or the simulator, not a "
+                                      "recorded session")
+                                 : QString());
 }
 
 void MainWindow::showViewsFor(const QString& behavior) {

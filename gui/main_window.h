@@ -20,6 +20,7 @@ class DiagnosticsBar;
 class EnrollmentPanel;
 class EventLogView;
 class GaitView;
+class MembershipPanel;
 class ParameterPanel;
 class RecognitionView;
 class Scene3dView;
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
   widgets::AttitudeMonitorView* attitudeView() const { return attitude_; }
   widgets::DiagnosticsBar* diagnosticsBar() const { return diagnostics_; }
   widgets::RecognitionView* recognitionView() const { return recognition_; }
+  widgets::MembershipPanel* membershipPanel() const { return membership_; }
   widgets::GaitView* gaitView() const { return gait_; }
   widgets::EnrollmentPanel* enrollmentPanel() const { return enrollment_; }
   widgets::Scene3dView* sceneView() const { return scene_; }
@@ -93,6 +95,7 @@ class MainWindow : public QMainWindow {
   widgets::AttitudeMonitorView* attitude_;
   widgets::DiagnosticsBar* diagnostics_;
   widgets::RecognitionView* recognition_;
+  widgets::MembershipPanel* membership_;
   widgets::GaitView* gait_;
   widgets::EnrollmentPanel* enrollment_;
   widgets::Scene3dView* scene_ = nullptr;

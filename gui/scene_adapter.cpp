@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "backend/core/geometry.h"
-#include "gui/skeleton_adapter.h"
+#include "gui/camera_projection.h"
 
 namespace attendant::gui {
 namespace {
@@ -27,25 +27,6 @@ void heightColor(float z, std::uint8_t* rgb) {
 }
 
 }  // namespace
-
-Eigen::Isometry3d cameraMountFromConfig(const Config& config, const std::string& behavior) {
-  Eigen::Vector3d offset;
-  double pitch_down = 0.0;
-  if (behavior == "escort") {
-    offset = {config.getDouble("escort.camera_x"), config.getDouble("escort.camera_y"),
-              config.getDouble("escort.camera_z")};
-    pitch_down = degToRad(config.getDouble("escort.camera_pitch_deg"));
-  } else {
-    offset = {config.getDouble("following.camera.x"), config.getDouble("following.camera.y"),
-              config.getDouble("following.camera.z")};
-    pitch_down = config.getDouble("following.camera.pitch");
-  }
-  // Camera body (x forward, y left, z up) pitched down about its y axis;
-  // the optical frame in it.
-  Eigen::Isometry3d body_from_optical = Eigen::Isometry3d::Identity();
-  body_from_optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return makeTransform(offset, 0.0, pitch_down, 0.0) * body_from_optical;
-}
 
 int depthStride(int width, int height, std::size_t max_points) {
   if (width <= 0 || height <= 0 || max_points == 0) return 1;

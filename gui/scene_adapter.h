@@ -16,6 +16,7 @@
 #include "backend/msgs/escort_msgs.h"
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/sensor_msgs.h"
+#include "gui/camera_projection.h"
 #include "widgets/scene3d_types.h"
 
 namespace attendant::gui {
@@ -23,12 +24,6 @@ namespace attendant::gui {
 // The person colours of the console (as the skeleton overlay draws them).
 inline const QColor kUserColor(255, 90, 40);
 inline const QColor kOtherPersonColor(120, 124, 132);
-
-// The RGB-D camera's optical frame (x right, y down, z forward) in the base
-// frame, from the calibration in the config: the humanoid's head camera
-// (escort.camera_*) for the escort behaviour, else the base's chest camera
-// (following.camera.*). The image messages carry no mount.
-Eigen::Isometry3d cameraMountFromConfig(const Config& config, const std::string& behavior);
 
 struct DepthCloudOptions {
   Eigen::Isometry3d base_from_optical = Eigen::Isometry3d::Identity();

@@ -5,12 +5,19 @@
 namespace attendant::gui {
 
 SceneFeeder::SceneFeeder(const Config& config, const std::string& behavior)
-    : robot_kind_(behavior == "escort" ? widgets::SceneRobotKind::kHumanoid
-                                       : widgets::SceneRobotKind::kBase) {
-  cloud_options_.base_from_optical = cameraMountFromConfig(config, behavior);
+    : escort_mount_(cameraMountFromConfig(config, "escort")),
+      following_mount_(cameraMountFromConfig(config, "following")) {
+  useBehavior(behavior);
+}
+
+void SceneFeeder::useBehavior(const std::string& behavior) {
+  const bool escort = behavior == "escort";
+  robot_kind_ = escort ? widgets::SceneRobotKind::kHumanoid : widgets::SceneRobotKind::kBase;
+  cloud_options_.base_from_optical = escort ? escort_mount_ : following_mount_;
 }
 
 void SceneFeeder::feed(const BridgeFrame& frame, widgets::Scene3dView& view) {
+  if (!frame.states.empty()) useBehavior(frame.states.back()->behavior);
   if (frame.odometry) view.setRobot(scenePose(frame.odometry->pose), robot_kind_);
   if (frame.color) color_ = frame.color;
   if (frame.depth) view.setCloud(depthCloud(*frame.depth, color_.get(), cloud_options_));

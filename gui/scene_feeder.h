@@ -21,11 +21,17 @@ class SceneFeeder {
  public:
   // The behaviour picks the robot model and the camera mount: "escort" is
   // the humanoid pushing the wheelchair, anything else the wheeled base.
+  // A behaviour reported in /behavior/state later wins (a session opened in
+  // view mode starts as "none" and replays the recorded behaviour).
   SceneFeeder(const Config& config, const std::string& behavior);
 
   void feed(const BridgeFrame& frame, widgets::Scene3dView& view);
 
  private:
+  void useBehavior(const std::string& behavior);
+
+  Eigen::Isometry3d escort_mount_;
+  Eigen::Isometry3d following_mount_;
   DepthCloudOptions cloud_options_;
   widgets::SceneRobotKind robot_kind_;
   std::shared_ptr<const msg::RawImage> color_;  // the latest, to colour the cloud

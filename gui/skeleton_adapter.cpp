@@ -23,21 +23,7 @@ constexpr std::array<std::pair<Joint, Joint>, 19> kBones{{
     {Joint::kAnkleRight, Joint::kFootRight},
 }};
 
-constexpr double kMinDepth = 0.05;  // m; closer points are not projected
-
 }  // namespace
-
-CameraProjection CameraProjection::kinectFor(int width, int height) {
-  const double sx = width / 640.0;
-  const double sy = height / 480.0;
-  return CameraProjection{525.0 * sx, 525.0 * sy, (319.5 + 0.5) * sx - 0.5,
-                          (239.5 + 0.5) * sy - 0.5};
-}
-
-std::optional<QPointF> CameraProjection::project(const Eigen::Vector3d& p) const {
-  if (!(p.z() > kMinDepth)) return std::nullopt;
-  return QPointF(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy);
-}
 
 QColor bodyColor(std::uint32_t body_id) {
   // Golden-angle hues keep neighbouring ids apart.

@@ -2,31 +2,14 @@
 // "ids": body ids at the head).
 #pragma once
 
-#include <Eigen/Core>
-#include <QPointF>
 #include <QVector>
 #include <map>
-#include <optional>
 
 #include "backend/msgs/sensor_msgs.h"
+#include "gui/camera_projection.h"
 #include "widgets/overlay_types.h"
 
 namespace attendant::gui {
-
-// Pinhole projection of the camera optical frame (x right, y down, z
-// forward, m) into image pixels.
-struct CameraProjection {
-  double fx = 525.0;  // pixels
-  double fy = 525.0;
-  double cx = 319.5;
-  double cy = 239.5;
-
-  // The simulator's Kinect v1 intrinsics, scaled to the image size the
-  // console receives (the messages carry no calibration yet).
-  static CameraProjection kinectFor(int width, int height);
-  // Nothing for points at or behind the image plane.
-  std::optional<QPointF> project(const Eigen::Vector3d& optical) const;
-};
 
 inline const QString kSkeletonLayer = QStringLiteral("skeletons");
 inline const QString kIdLayer = QStringLiteral("ids");

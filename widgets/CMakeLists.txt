@@ -17,10 +17,12 @@ add_library(attendant_widgets STATIC
   event_log_model.cpp
   event_log_view.cpp
   gait_view.cpp
+  membership_panel.cpp
   parameter_panel.cpp
   parameter_validation.cpp
   recognition_view.cpp
   scene3d_view.cpp
+  state_diagram.cpp
   time_series_plot.cpp
   timeline_widget.cpp)
 set_target_properties(attendant_widgets PROPERTIES AUTOMOC ON)

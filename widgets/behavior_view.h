@@ -4,7 +4,10 @@
 
 #include <QString>
 #include <QStringList>
+#include <QVector>
 #include <QWidget>
+
+#include "widgets/state_diagram.h"
 
 class QLabel;
 class QListWidget;
@@ -18,9 +21,10 @@ class BehaviorView : public QWidget {
  public:
   explicit BehaviorView(QWidget* parent = nullptr);
 
-  // The states of the machine, in display order. A state reported later that
-  // is not in the list is appended.
-  void setStates(const QString& behavior, const QStringList& states);
+  // The states of the machine, in display order, and its transitions. A
+  // state reported later that is not in the list is appended.
+  void setMachine(const QString& behavior, const QStringList& states,
+                  const QVector<StateDiagramEdge>& edges);
   void setCurrentState(const QString& behavior, const QString& state, const QString& reason,
                        double since_s);
   void addTransition(double time_s, const QString& from, const QString& to, const QString& reason);
@@ -30,12 +34,11 @@ class BehaviorView : public QWidget {
   QString currentState() const { return current_; }
   int transitionCount() const;
   QString lastSpeech() const { return last_speech_; }
+  const StateDiagram* diagram() const { return diagram_; }
 
  private:
-  void highlightCurrent();
-
   QLabel* headline_;
-  QListWidget* states_;
+  StateDiagram* diagram_;
   QListWidget* transitions_;
   QListWidget* speech_;
   QString behavior_;

@@ -30,6 +30,8 @@ class CameraView : public QWidget {
   void setLayerVisible(const QString& name, bool visible);
   bool layerVisible(const QString& name) const;
   QStringList layerNames() const { return layer_order_; }
+  // What the layer of that name draws (empty for an unknown name).
+  OverlayLayer layer(const QString& name) const { return layers_.value(name); }
   // Shown over the image (e.g. "no image yet", "disconnected").
   void setBanner(const QString& text);
 

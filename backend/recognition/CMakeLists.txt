@@ -15,6 +15,7 @@ attendant_module(attendant_recognition
     eval/face_evaluation.cpp
     eval/body_evaluation.cpp
     eval/body_grid_search.cpp
+    eval/online_recognition_scorer.cpp
     face/cascade_locator.cpp
     face/face_detector.cpp
     face/face_preprocessor.cpp

@@ -18,6 +18,13 @@ following:
       min: 0.0
       max: 5.0
       doc: A face score is reused for this long when the face is not searched again.
+    body_memory:
+      type: double
+      default: 10.0
+      unit: s
+      min: 0.0
+      max: 60.0
+      doc: The body-size similarity of a skeleton is the median of its window scores over this long; it stands in while the window has too few usable frames (turning on the spot, standing so close that the hands leave the image), and one odd window (hands at the image edge) does not decide. Body sizes do not change, and the tracker gives a re-acquired person a new body id. 0 uses the current window only.
     forget_after:
       type: double
       default: 1.0

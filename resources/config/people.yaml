@@ -165,11 +165,11 @@ people:
       doc: An unassigned detection closer than this to a track updated in the same scan does not start a new track (it is the same person's other leg).
     weak_max_duration:
       type: double
-      default: 30.0
+      default: 4.0
       unit: s
       min: 0.1
       max: 600.0
-      doc: A confirmed track that only weak legs (people.detector.maintain_probability) have updated for longer than this is dropped, so a track cannot live on leg-like clutter.
+      doc: A confirmed track that only weak legs (people.detector.maintain_probability) have updated for longer than this, with no skeleton of the camera on it either, is dropped, so a track cannot live on leg-like clutter (a door jamb the track slid onto as the user went out of sight; follow_corner seeds 42 and 45 kept such a track 16 s with 30 s here). A person standing with the feet together in the camera's view keeps their track.
   camera_support:
     radius:
       type: double

@@ -68,11 +68,11 @@ recognition:
       live: false
     accept_distance:
       type: double
-      default: 0.5
+      default: 0.42
       unit: "1"
       min: 0.0
       max: 1.0
-      doc: Normalised face distance at or below which the face alone is taken as the user (0.5 = nearest neighbour).
+      doc: Normalised face distance at or below which the face alone is taken as the user. 0.42 is the EER threshold on ORL with s21-s30 unknown to the model (attendant-eval face --held-out); the nearest-neighbour boundary 0.5 accepts people the model was not trained on, who score about 0.5 (a third of the others' faces in sessions/scenarios/recognition_crowd.yaml).
     raw_distance_threshold:
       type: double
       default: 1000.0
@@ -126,6 +126,13 @@ recognition:
       min: 1
       max: 900
       doc: Skeleton frames aggregated into one body-size decision.
+    min_usable_fraction:
+      type: double
+      default: 0.6
+      unit: "1"
+      min: 0.0
+      max: 1.0
+      doc: Share of a body-size window's frames that must pass the method's quality checks for a body score; with fewer (turning, feet leaving the image, a new body) the body gives no score, since a median over a few frames falls far from the user's sizes (crowd scenario, 15-frame windows, below 9 usable frames half of the user's windows scored under 0.5, from 9 none did).
     max_samples_per_take:
       type: int
       default: 300

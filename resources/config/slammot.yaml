@@ -79,7 +79,7 @@ slammot:
     unit: "m"
     min: 0.0
     max: 5.0
-    doc: Half-width of the x and y correlative search around the odometry prior.
+    doc: Largest half-width of the x and y correlative search around the odometry prior.
     live: false
   angular_window:
     type: double
@@ -87,7 +87,7 @@ slammot:
     unit: "rad"
     min: 0.0
     max: 3.14
-    doc: Half-width of the yaw correlative search around the odometry prior.
+    doc: Largest half-width of the yaw correlative search around the odometry prior.
     live: false
   angular_step:
     type: double
@@ -99,27 +99,59 @@ slammot:
     live: false
   point_spacing:
     type: double
-    default: 0.1
+    default: 0.05
     unit: "m"
     min: 0.0
     max: 1.0
     doc: Consecutive scan points closer than this are dropped before matching.
     live: false
-  prior_weight_xy:
+  window_sigmas:
     type: double
-    default: 0.1
-    unit: "1/m^2"
-    min: 0.0
-    max: 100.0
-    doc: Match score penalty per squared metre away from the odometry prior.
+    default: 3.0
+    unit: "1"
+    min: 0.5
+    max: 20.0
+    doc: Half-widths of the correlative search in odometry-prior sigmas (at most linear_window and angular_window).
     live: false
-  prior_weight_yaw:
+  point_weight:
+    type: double
+    default: 1.0
+    unit: "1"
+    min: 0.01
+    max: 100.0
+    doc: Weight of each scan point's likelihood-field value against the odometry prior's log-density (a point then counts as if its error had the standard deviation field_sigma / sqrt(point_weight)).
+    live: false
+  odometry_sigma_trans:
     type: double
     default: 0.1
-    unit: "1/rad^2"
+    unit: "1"
     min: 0.0
-    max: 100.0
-    doc: Match score penalty per squared radian away from the odometry prior.
+    max: 2.0
+    doc: Odometry noise for the match prior, sigma on x and on y per scan as a fraction of the step length.
+    live: false
+  odometry_sigma_rot:
+    type: double
+    default: 0.05
+    unit: "1"
+    min: 0.0
+    max: 2.0
+    doc: Odometry noise for the match prior, yaw sigma per scan as a fraction of the step rotation.
+    live: false
+  odometry_sigma_min_xy:
+    type: double
+    default: 0.01
+    unit: "m"
+    min: 0.0001
+    max: 1.0
+    doc: Smallest odometry sigma on x and on y per scan (added in quadrature to the fraction).
+    live: false
+  odometry_sigma_min_yaw:
+    type: double
+    default: 0.005
+    unit: "rad"
+    min: 0.0001
+    max: 1.0
+    doc: Smallest odometry yaw sigma per scan (added in quadrature to the fraction).
     live: false
   gauss_newton_iterations:
     type: int
@@ -153,6 +185,22 @@ slammot:
     max: 2.0
     doc: A moving-object candidate has no occupied cell within this distance.
     live: false
+  moving_segment_gap:
+    type: double
+    default: 0.3
+    unit: "m"
+    min: 0.01
+    max: 5.0
+    doc: Consecutive returns further apart than this start a new scan segment (moving objects are whole segments).
+    live: false
+  moving_max_size:
+    type: double
+    default: 1.2
+    unit: "m"
+    min: 0.0
+    max: 20.0
+    doc: Longer scan segments (first to last return) are never moving-object candidates.
+    live: false
   field_sigma:
     type: double
     default: 0.1
@@ -175,15 +223,10 @@ slammot:
     unit: "m"
     min: 1.0
     max: 500.0
-    doc: In mapping mode the likelihood field is rebuilt over this half-width around the robot each scan.
+    doc: In mapping mode the likelihood field is rebuilt each scan over the cells the search can reach, at most this half-width around the robot.
     live: false
   detect_moving:
     type: bool
     default: true
-    doc: Output moving-object candidates and keep them out of the map.
-    live: false
-  mapping_gauss_newton:
-    type: bool
-    default: false
-    doc: Gauss-Newton refinement also in mapping mode (off because it let the self-built map drift on the CARMEN logs).
+    doc: Output moving-object candidates; their returns free the space before them but do not mark the map occupied.
     live: false

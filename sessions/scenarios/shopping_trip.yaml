@@ -19,7 +19,9 @@ map:
   boxes:
     - {name: shop_1_counter, center: [8, 5.4], size: [3, 0.8, 1.0], color: [180, 140, 90]}
     - {name: shop_2_counter, center: [18, 0.6], size: [3, 0.8, 1.0], color: [90, 140, 180]}
-    - {name: bench, center: [24, 3.0], size: [1.6, 0.5, 0.45], color: [100, 70, 40]}
+    # Against the shop fronts, clear of the walkway (people walk through
+    # boxes in the simulator, so a path across one is a scenario error).
+    - {name: bench, center: [24, 5.4], size: [1.6, 0.5, 0.45], color: [100, 70, 40]}
 people:
   - name: alice
     role: user
@@ -37,7 +39,10 @@ people:
       - {do: wait, duration: 8}
       - {do: walk_to, target: [26.0, 3.0], speed: 1.0}
       - {do: turn, yaw: 180}
-      - {do: walk_to, target: [22.0, 3.0], speed: 0.9}
+      # Back past the robot, stepping around it as a person does (the
+      # simulator lets people walk through the robot).
+      - {do: walk_to, target: [25.0, 1.2], speed: 0.9}
+      - {do: walk_to, target: [22.0, 1.2], speed: 0.9}
   - name: stranger
     face: 11
     body: 6

@@ -6,6 +6,7 @@ attendant_test(test_console
   SOURCES
     console_e2e_test.cpp
     console_remote_test.cpp
+    escort_overlay_test.cpp
     parameter_adapter_test.cpp
     scene_adapter_test.cpp
     session_review_test.cpp

@@ -23,12 +23,15 @@
 #include "gui/console_app.h"
 #include "gui/console_controller.h"
 #include "gui/console_recorder.h"
+#include "gui/dress_patch_adapter.h"
+#include "gui/escort_overlay_adapter.h"
 #include "gui/main_window.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/behavior_view.h"
 #include "widgets/camera_view.h"
 #include "widgets/diagnostics_bar.h"
+#include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/timeline_widget.h"
 
@@ -143,6 +146,7 @@ TEST_F(SessionReviewTest, TimelineSeekShowsTheRecordedStateAtThatTime) {
   widgets::TimelineWidget* timeline = window_->timeline();
   EXPECT_TRUE(timeline->isVisibleTo(window_.get()));
   EXPECT_FALSE(window_->recordAction()->isEnabled());
+  EXPECT_FALSE(window_->enrollmentPanel()->isEnabled()) << "nobody to enroll in a recording";
   EXPECT_NEAR(timeline->duration(), kRecordedS, 0.05);
   EXPECT_TRUE(review_->canSeek());
 
@@ -210,6 +214,24 @@ TEST_F(SessionReviewTest, EventLogHoldsTheSessionAndActivatingARowSeeksThere) {
   emit window_->timeline()->seekRequested(2.0);
   QDir().mkpath(ATTENDANT_SCREENSHOT_DIR);
   EXPECT_TRUE(window_->grab().save(QString(ATTENDANT_SCREENSHOT_DIR) + "/console_review.png"));
+}
+
+TEST_F(SessionReviewTest, SeekShowsTheRecordedEscortOverlays) {
+  emit window_->timeline()->seekRequested(2.0);
+  const widgets::CameraView* camera = window_->cameraView();
+  for (const QString& name :
+       {kBarModelLayer, kBarParticleLayer, kFaceFilterLayer, kGestureLayer, kDressPatchLayer}) {
+    EXPECT_FALSE(camera->layer(name).items.isEmpty()) << name.toStdString();
+    EXPECT_TRUE(camera->layerVisible(name)) << name.toStdString();
+  }
+  // Viewing runs no behaviour, yet the recorded escort's head camera places
+  // the grip bar in the lower half of the image (the base's level chest
+  // camera would put it below the image).
+  for (const auto& item : camera->layer(kBarModelLayer).items) {
+    for (const QPointF& p : item.points) {
+      EXPECT_TRUE(QRectF(0, 240, 640, 240).contains(p)) << p.x() << ", " << p.y();
+    }
+  }
 }
 
 TEST_F(SessionReviewTest, PlayingAdvancesAndStopsAtTheEnd) {

@@ -13,6 +13,7 @@ attendant_test(test_widgets
     parameter_panel_test.cpp
     time_series_plot_test.cpp
     behavior_view_test.cpp
+    membership_panel_test.cpp
     recognition_view_test.cpp
     timeline_widget_test.cpp
   DEPENDS attendant_widgets attendant_qt_test_app Qt5::Test

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <QListWidget>
+#include <QImage>
 
 #include "tests/widgets/qt_test_app.h"
 
@@ -10,15 +10,22 @@ namespace attendant::widgets {
 namespace {
 
 bool highlighted(const BehaviorView& view, const QString& state) {
-  auto* list = view.findChild<QListWidget*>("behaviorStates");
-  const auto items = list->findItems(state, Qt::MatchExactly);
-  return items.size() == 1 && items[0]->data(Qt::UserRole).toBool();
+  return view.diagram()->current() == state && view.diagram()->states().count(state) == 1;
+}
+
+// The colour of the diagram at the left inside edge of a state's box (the
+// name is drawn in the middle).
+QColor fillOf(StateDiagram& diagram, const QString& state) {
+  const QImage image = diagram.grab().toImage();
+  const QRectF box = diagram.stateRect(state);
+  return image.pixelColor(
+      QPoint(static_cast<int>(box.left() + 3), static_cast<int>(box.center().y())));
 }
 
 TEST(BehaviorViewTest, HighlightsExactlyTheCurrentState) {
   attendant::testing::qtTestApp();
   BehaviorView view;
-  view.setStates("escort", {"waiting_for_instruction", "pushing_forward", "suspended"});
+  view.setMachine("escort", {"waiting_for_instruction", "pushing_forward", "suspended"}, {});
   view.setCurrentState("escort", "pushing_forward", "GO_FORWARD", 1.5);
   EXPECT_TRUE(highlighted(view, "pushing_forward"));
   EXPECT_FALSE(highlighted(view, "waiting_for_instruction"));
@@ -37,6 +44,44 @@ TEST(BehaviorViewTest, UnknownStatesAreAddedAndHistoryIsKept) {
   view.addSpeech(2.0, "Where are you?");
   EXPECT_EQ(view.transitionCount(), 1);
   EXPECT_EQ(view.lastSpeech(), "Where are you?");
+}
+
+TEST(StateDiagramTest, FillsTheCurrentStateAndListsItsExits) {
+  attendant::testing::qtTestApp();
+  StateDiagram diagram;
+  diagram.resize(420, 320);
+  diagram.setMachine({"IDLE", "TRACKING", "FOLLOWING"},
+                     {{"IDLE", "TRACKING", "FOLLOW_ME"},
+                      {"TRACKING", "FOLLOWING", "user recognised"},
+                      {"TRACKING", "IDLE", "STOP_FOLLOWING"},
+                      {"FOLLOWING", "IDLE", "STOP_FOLLOWING"}});
+  diagram.setCurrent("TRACKING");
+  EXPECT_EQ(diagram.exits(), QStringList({"user recognised", "STOP_FOLLOWING"}));
+  EXPECT_EQ(fillOf(diagram, "TRACKING"), StateDiagram::kCurrentFill);
+  EXPECT_EQ(fillOf(diagram, "IDLE"), StateDiagram::kStateFill);
+  // Boxes do not overlap and stay inside the widget.
+  const QRectF idle = diagram.stateRect("IDLE");
+  const QRectF tracking = diagram.stateRect("TRACKING");
+  const QRectF following = diagram.stateRect("FOLLOWING");
+  EXPECT_FALSE(idle.intersects(tracking));
+  EXPECT_FALSE(tracking.intersects(following));
+  for (const QRectF& r : {idle, tracking, following}) {
+    EXPECT_TRUE(QRectF(diagram.rect()).contains(r));
+  }
+  diagram.setCurrent("FOLLOWING");
+  EXPECT_EQ(diagram.exits(), QStringList({"STOP_FOLLOWING"}));
+  EXPECT_EQ(fillOf(diagram, "FOLLOWING"), StateDiagram::kCurrentFill);
+  EXPECT_EQ(fillOf(diagram, "TRACKING"), StateDiagram::kStateFill);
+}
+
+TEST(StateDiagramTest, EdgesNamingUnknownStatesAddThem) {
+  attendant::testing::qtTestApp();
+  StateDiagram diagram;
+  diagram.setMachine({"a"}, {{"a", "b", "go"}});
+  EXPECT_EQ(diagram.states(), QStringList({"a", "b"}));
+  diagram.setCurrent("c");
+  EXPECT_EQ(diagram.states(), QStringList({"a", "b", "c"}));
+  EXPECT_TRUE(diagram.exits().isEmpty());
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <optional>
 
 #include "backend/apps/eval/eval_json.h"
+#include "backend/apps/eval/eval_status.h"
+#include "backend/apps/eval/laser_eval_commands.h"
+#include "backend/apps/eval/recognition_scenario_eval.h"
 #include "backend/core/config/config.h"
 #include "backend/recognition/eval/body_evaluation.h"
 #include "backend/recognition/eval/body_grid_search.h"
@@ -19,9 +22,9 @@ namespace {
 
 using namespace recognition;
 
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitUsage = 2;
+constexpr int kExitOk = kEvalExitOk;
+constexpr int kExitInternal = kEvalExitInternal;
+constexpr int kExitUsage = kEvalExitUsage;
 
 struct CommonOptions {
   bool json = false;
@@ -36,14 +39,7 @@ struct ListOptions {
   std::optional<std::string> target;
 };
 
-int fail(const Status& status) {
-  std::cerr << "attendant-eval: " << status.message() << "\n";
-  const StatusCode c = status.code();
-  return c == StatusCode::kInvalidArgument || c == StatusCode::kNotFound ||
-                 c == StatusCode::kDataLoss
-             ? kExitUsage
-             : kExitInternal;
-}
+int fail(const Status& status) { return evalFailure(status); }
 
 Result<Config> buildConfig(const CommonOptions& options) {
   Config config;
@@ -256,6 +252,8 @@ int runEvalApp(int argc, char** argv) {
   confusion->add_option("--fn", counts.fn, "False negatives")->required();
   confusion->add_option("--tn", counts.tn, "True negatives")->required();
   addCommon(confusion, &common);
+  LaserEvalCommands laser_commands(app);
+  RecognitionScenarioCommand recognition_command(app);
 
   try {
     app.parse(argc, argv);
@@ -270,6 +268,8 @@ int runEvalApp(int argc, char** argv) {
     if (*body) return runBody(common, body_lists, window, method);
     if (*grid) return runBodyGrid(common, grid_train, grid_method, grid_folds);
     if (*fuse) return runFuse(common, face_distance, body_score, dress_score);
+    if (laser_commands.chosen()) return laser_commands.run();
+    if (recognition_command.chosen()) return recognition_command.run();
     return runConfusion(common, counts);
   } catch (const std::exception& error) {
     std::cerr << "attendant-eval: internal error: " << error.what() << "\n";

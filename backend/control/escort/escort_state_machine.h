@@ -79,6 +79,8 @@ class EscortStateMachine {
   Motion motion(double push_speed, double turn_rate) const;
   // Whether the hands are on the grip bar in this state.
   bool holdingBar() const;
+  // Picked up and not yet handed over to the user.
+  bool carryingObject() const { return carrying_object_; }
   // Whether a fresh attitude-learning period should start (after a resume).
   bool consumeRelearnRequest();
 

@@ -1,6 +1,7 @@
 attendant_module(attendant_control_following
   SOURCES
     follow_state_machine.cpp
+    follow_state_graph.cpp
     user_identity.cpp
     follow_controller.cpp
     following_stage.cpp

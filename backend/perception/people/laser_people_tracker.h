@@ -67,6 +67,10 @@ class LaserPeopleTracker {
   const PeopleFrame& last() const { return frame_; }
   const LegDetector& detector() const { return detector_; }
   const PeopleTracker& tracker() const { return tracker_; }
+  // See PeopleTracker::supportByCamera.
+  void supportByCamera(std::uint32_t track_id, Stamp stamp) {
+    tracker_.supportByCamera(track_id, stamp);
+  }
   void reset() { tracker_.reset(); }
 
  private:

@@ -164,6 +164,12 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
   return true;
 }
 
+void PeopleTracker::supportByCamera(std::uint32_t id, Stamp stamp) {
+  for (PersonTrack& t : tracks_) {
+    if (t.id == id && t.last_strong < stamp) t.last_strong = stamp;
+  }
+}
+
 std::uint32_t PeopleTracker::nearestConfirmedTrack(const Eigen::Vector2d& position,
                                                    double max_distance) const {
   std::uint32_t best = 0;

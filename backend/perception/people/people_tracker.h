@@ -49,7 +49,7 @@ struct PeopleTrackerOptions {
   double tentative_max_coast = 0.25;    // s without detection before a tentative track dies
   double confirmed_max_coast = 2.0;     // s without detection before a confirmed track dies
   double birth_min_separation = 0.4;    // m, no new track this close to an updated one
-  double weak_max_duration = 30.0;      // s a confirmed track may live on weak detections alone
+  double weak_max_duration = 4.0;       // s a confirmed track may live on weak detections alone
 
   // Keys under people.tracker.
   static PeopleTrackerOptions fromConfig(const Config& config);
@@ -61,8 +61,10 @@ struct PersonTrack {
   ConstantVelocityKalman filter;  // fixed frame
   int hits = 0;                   // detections associated so far
   Stamp born;
-  Stamp last_seen;           // stamp of the last associated detection (strong or weak)
-  Stamp last_strong;         // stamp of the last associated strong detection
+  Stamp last_seen;  // stamp of the last associated detection (strong or weak)
+  // Stamp of the last associated strong detection, or of the last time the
+  // camera saw a person's skeleton on this track (supportByCamera).
+  Stamp last_strong;
   int detection_index = -1;  // detection used in the last update, -1 if coasting
   bool weak_update = false;  // the last update used a weak detection (index into those)
 
@@ -93,6 +95,11 @@ class PeopleTracker {
   // max_distance (m), or 0: how a person recognised by the camera (the
   // skeleton's hip centre) is bound to a laser track id.
   std::uint32_t nearestConfirmedTrack(const Eigen::Vector2d& position, double max_distance) const;
+  // The camera sees a person on track `id` at `stamp`: as good as a strong
+  // detection for weak_max_duration, so a person standing with the feet
+  // together (weak legs only) keeps their track while in view, and a track
+  // that slid onto clutter (a door jamb, no skeleton there) does not.
+  void supportByCamera(std::uint32_t id, Stamp stamp);
   const PeopleTrackerOptions& options() const { return options_; }
   void reset();
 

@@ -50,6 +50,8 @@ void LikelihoodField::build(const OccupancyGrid& grid, double sigma, int block,
                             const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   resolution_ = grid.resolution();
   block_ = std::max(1, block);
+  sigma_ = sigma;
+  max_distance_ = static_cast<float>(4.0 * sigma);
   const Eigen::Vector2i c_lo = grid.worldToCell(lo).cwiseMax(Eigen::Vector2i(0, 0));
   const Eigen::Vector2i c_hi =
       grid.worldToCell(hi).cwiseMin(Eigen::Vector2i(grid.width() - 1, grid.height() - 1));
@@ -59,6 +61,7 @@ void LikelihoodField::build(const OccupancyGrid& grid, double sigma, int block,
     width_ = height_ = 0;
     fine_.clear();
     coarse_.clear();
+    distance_.clear();
     return;
   }
   origin_ = grid.origin() + resolution_ * c_lo.cast<double>();
@@ -98,9 +101,13 @@ void LikelihoodField::build(const OccupancyGrid& grid, double sigma, int block,
   const int cutoff = static_cast<int>(std::ceil(std::pow(4.0 * sigma / resolution_, 2)));
   std::vector<float> table(static_cast<std::size_t>(cutoff) + 1);
   for (int d2 = 0; d2 <= cutoff; ++d2) table[d2] = static_cast<float>(std::exp(-d2 * scale));
+  distance_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double d2 = dist[i];
     fine_[i] = d2 > cutoff ? 0.0f : table[static_cast<std::size_t>(std::lround(d2))];
+    distance_[i] = d2 > cutoff
+                       ? max_distance_
+                       : std::min(max_distance_, static_cast<float>(std::sqrt(d2) * resolution_));
   }
   // Max over the block anchored at the lower-left: rows, then columns.
   std::vector<float> rows(n);
@@ -125,19 +132,43 @@ void LikelihoodField::build(const OccupancyGrid& grid, double sigma, int block,
   }
 }
 
-double LikelihoodField::interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
-  const Eigen::Vector2d c = toCell(p);
+namespace {
+
+// Bilinear interpolation of `value(ix, iy)` at continuous cell coordinates c,
+// with the gradient per cell.
+template <typename Value>
+double bilinear(const Eigen::Vector2d& c, const Value& value, Eigen::Vector2d* gradient) {
   const int x0 = static_cast<int>(std::floor(c.x()));
   const int y0 = static_cast<int>(std::floor(c.y()));
   const double fx = c.x() - x0;
   const double fy = c.y() - y0;
-  const double v00 = at(x0, y0), v10 = at(x0 + 1, y0), v01 = at(x0, y0 + 1),
-               v11 = at(x0 + 1, y0 + 1);
+  const double v00 = value(x0, y0), v10 = value(x0 + 1, y0), v01 = value(x0, y0 + 1),
+               v11 = value(x0 + 1, y0 + 1);
   if (gradient) {
-    gradient->x() = ((v10 - v00) * (1 - fy) + (v11 - v01) * fy) / resolution_;
-    gradient->y() = ((v01 - v00) * (1 - fx) + (v11 - v10) * fx) / resolution_;
+    gradient->x() = (v10 - v00) * (1 - fy) + (v11 - v01) * fy;
+    gradient->y() = (v01 - v00) * (1 - fx) + (v11 - v10) * fx;
   }
   return (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy;
+}
+
+}  // namespace
+
+double LikelihoodField::distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  auto value = [this](int ix, int iy) {
+    return (ix >= 0 && iy >= 0 && ix < width_ && iy < height_)
+               ? distance_[static_cast<std::size_t>(iy) * width_ + ix]
+               : max_distance_;
+  };
+  const double d = bilinear(toCell(p), value, gradient);
+  if (gradient) *gradient /= resolution_;
+  return d;
+}
+
+double LikelihoodField::interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  const double v = bilinear(
+      toCell(p), [this](int ix, int iy) { return at(ix, iy); }, gradient);
+  if (gradient) *gradient /= resolution_;
+  return v;
 }
 
 }  // namespace attendant::perception

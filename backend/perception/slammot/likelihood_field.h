@@ -1,7 +1,8 @@
 // A smoothed map for scan matching: a Gaussian of the Euclidean distance to the
 // nearest occupied cell (Thrun's likelihood field), with a max-pooled copy that
 // bounds it over blocks of translations (Olson 2009, multi-resolution
-// correlative matching).
+// correlative matching), and the distance itself for Gauss-Newton refinement
+// (its gradient keeps its size near a wall, where the Gaussian's flattens).
 #pragma once
 
 #include <Eigen/Core>
@@ -44,6 +45,10 @@ class LikelihoodField {
   }
   // Bilinear interpolation at a map-frame point and its gradient (per metre).
   double interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const;
+  // Distance (m) to the nearest occupied cell centre, bilinearly interpolated,
+  // and its gradient; capped at 4 sigma (where the field is 0), also outside.
+  double distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const;
+  double sigma() const { return sigma_; }
 
  private:
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // lower-left corner of cell (0, 0)
@@ -51,7 +56,10 @@ class LikelihoodField {
   int width_ = 0;
   int height_ = 0;
   int block_ = 1;
+  double sigma_ = 0.1;
+  float max_distance_ = 0.4f;  // m, 4 sigma
   std::vector<float> fine_;
+  std::vector<float> distance_;
   std::vector<float> coarse_;
 };
 

@@ -25,11 +25,26 @@ MovingObjectCandidates MovingObjectDetector::detect(const OccupancyGrid& map,
                                                     const std::vector<int>& beams,
                                                     const Pose2D& pose) const {
   MovingObjectCandidates out;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector2d p = pose.transformPoint(points[i]);
-    if (!unexplained(map, p)) continue;
-    out.points.push_back(p);
-    out.beams.push_back(i < beams.size() ? beams[i] : static_cast<int>(i));
+  const std::size_t n = points.size();
+  std::vector<Eigen::Vector2d> world(n);
+  for (std::size_t i = 0; i < n; ++i) world[i] = pose.transformPoint(points[i]);
+  auto beam = [&](std::size_t i) { return i < beams.size() ? beams[i] : static_cast<int>(i); };
+  const double gap2 = options_.segment_gap * options_.segment_gap;
+  for (std::size_t first = 0; first < n;) {
+    // The segment [first, end): neighbouring beams (a no-return beam between
+    // them allowed) whose endpoints are close.
+    std::size_t end = first + 1;
+    while (end < n && beam(end) - beam(end - 1) <= 2 &&
+           (world[end] - world[end - 1]).squaredNorm() <= gap2) {
+      ++end;
+    }
+    bool moving = (world[end - 1] - world[first]).norm() <= options_.max_size;
+    for (std::size_t i = first; moving && i < end; ++i) moving = unexplained(map, world[i]);
+    for (std::size_t i = first; moving && i < end; ++i) {
+      out.points.push_back(world[i]);
+      out.beams.push_back(beam(i));
+    }
+    first = end;
   }
   return out;
 }

@@ -134,24 +134,29 @@ void OccupancyGrid::addLogOdds(int ix, int iy, double delta) {
 }
 
 void OccupancyGrid::integratePoints(const Eigen::Vector2d& sensor,
-                                    const std::vector<Eigen::Vector2d>& ends) {
-  if (ends.empty()) return;
+                                    const std::vector<Eigen::Vector2d>& ends,
+                                    const std::vector<Eigen::Vector2d>& free_only) {
+  if (ends.empty() && free_only.empty()) return;
   Eigen::Vector2d lo = sensor;
   Eigen::Vector2d hi = sensor;
-  for (const auto& e : ends) {
-    lo = lo.cwiseMin(e);
-    hi = hi.cwiseMax(e);
+  for (const auto* list : {&ends, &free_only}) {
+    for (const auto& e : *list) {
+      lo = lo.cwiseMin(e);
+      hi = hi.cwiseMax(e);
+    }
   }
   ensureContains(lo, hi);
   const Eigen::Vector2i s = worldToCell(sensor);
-  for (const auto& e : ends) {
-    const Eigen::Vector2i c = worldToCell(e);
-    // Free along the ray up to, not including, the endpoint cell.
-    bresenhamLine(s.x(), s.y(), c.x(), c.y(), [&](int x, int y) {
-      if (x == c.x() && y == c.y()) return false;
-      addLogOdds(x, y, options_.log_odds_miss);
-      return true;
-    });
+  for (const auto* list : {&ends, &free_only}) {
+    for (const auto& e : *list) {
+      const Eigen::Vector2i c = worldToCell(e);
+      // Free along the ray up to, not including, the endpoint cell.
+      bresenhamLine(s.x(), s.y(), c.x(), c.y(), [&](int x, int y) {
+        if (x == c.x() && y == c.y()) return false;
+        addLogOdds(x, y, options_.log_odds_miss);
+        return true;
+      });
+    }
   }
   // Hits after all misses so a wall grazed by neighbouring beams stays occupied.
   for (const auto& e : ends) {
@@ -161,18 +166,19 @@ void OccupancyGrid::integratePoints(const Eigen::Vector2d& sensor,
 }
 
 void OccupancyGrid::integrateScan(const msg::LaserScan& scan, const Pose2D& robot_pose,
-                                  const std::vector<int>& skip_beams) {
+                                  const std::vector<int>& no_hit_beams) {
   std::vector<int> beams;
   const std::vector<Eigen::Vector2d> local =
       scanToPoints(scan, options_.min_range, options_.max_range, &beams);
   std::vector<Eigen::Vector2d> ends;
+  std::vector<Eigen::Vector2d> free_only;
   ends.reserve(local.size());
   for (std::size_t i = 0; i < local.size(); ++i) {
-    if (std::binary_search(skip_beams.begin(), skip_beams.end(), beams[i])) continue;
-    ends.push_back(robot_pose.transformPoint(local[i]));
+    const bool hit = !std::binary_search(no_hit_beams.begin(), no_hit_beams.end(), beams[i]);
+    (hit ? ends : free_only).push_back(robot_pose.transformPoint(local[i]));
   }
   const Eigen::Vector3d t = scan.sensor_pose.translation();
-  integratePoints(robot_pose.transformPoint(Eigen::Vector2d(t.x(), t.y())), ends);
+  integratePoints(robot_pose.transformPoint(Eigen::Vector2d(t.x(), t.y())), ends, free_only);
 }
 
 }  // namespace attendant::perception

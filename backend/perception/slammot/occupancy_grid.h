@@ -67,12 +67,16 @@ class OccupancyGrid {
   // Adds `delta` to a cell with clamping. The cell must be inside.
   void addLogOdds(int ix, int iy, double delta);
 
-  // Integrates one scan taken at `robot_pose` (map frame). Beams whose
-  // endpoint index is in `skip_beams` (sorted) change nothing.
+  // Integrates one scan taken at `robot_pose` (map frame). Beams whose index
+  // is in `no_hit_beams` (sorted) free the cells before their endpoint but do
+  // not mark it: what they hit is not part of the static map, the space the
+  // beam crossed is free all the same.
   void integrateScan(const msg::LaserScan& scan, const Pose2D& robot_pose,
-                     const std::vector<int>& skip_beams = {});
-  // Integrates returns given as map-frame endpoints seen from `sensor` (map frame).
-  void integratePoints(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& ends);
+                     const std::vector<int>& no_hit_beams = {});
+  // Integrates returns given as map-frame endpoints seen from `sensor` (map
+  // frame); `free_only` endpoints only free the cells before them.
+  void integratePoints(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& ends,
+                       const std::vector<Eigen::Vector2d>& free_only = {});
 
   const std::vector<float>& cells() const { return cells_; }
 

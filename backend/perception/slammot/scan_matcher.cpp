@@ -5,14 +5,31 @@
 #include <cmath>
 
 namespace attendant::perception {
+
+// The prior as the matcher uses it: mean and inverse variances.
+struct ScanMatcher::Prior {
+  Pose2D pose;
+  PriorSigma sigma;
+  double info_xy = 0.0;   // 1 / sigma.xy^2
+  double info_yaw = 0.0;  // 1 / sigma.yaw^2
+
+  // Negative log-density (up to a constant) of an offset from the mean.
+  double penalty(double dx, double dy, double dyaw) const {
+    return 0.5 * (info_xy * (dx * dx + dy * dy) + info_yaw * dyaw * dyaw);
+  }
+};
+
 namespace {
 
 struct Candidate {
-  float bound;
+  double bound;
   int yaw_index;
   int dx;  // cells, lower-left of the translation block
   int dy;
 };
+
+// Smallest |v| over the integers v in [lo, hi].
+int closestToZero(int lo, int hi) { return lo > 0 ? lo : (hi < 0 ? -hi : 0); }
 
 }  // namespace
 
@@ -36,21 +53,35 @@ double ScanMatcher::score(const LikelihoodField& field, const std::vector<Eigen:
 
 MatchResult ScanMatcher::match(const LikelihoodField& field,
                                const std::vector<Eigen::Vector2d>& points, const Pose2D& prior) {
+  const double k = std::max(1e-6, options_.window_sigmas);
+  return match(field, points, prior, {options_.linear_window / k, options_.angular_window / k});
+}
+
+MatchResult ScanMatcher::match(const LikelihoodField& field,
+                               const std::vector<Eigen::Vector2d>& points, const Pose2D& prior,
+                               const PriorSigma& sigma) {
   MatchResult result;
   result.pose = prior;
   const std::vector<Eigen::Vector2d> pts = thin(points, options_.point_spacing);
   if (field.empty() || pts.size() < 3) return result;
+  Prior p{prior, sigma, 1.0 / std::pow(std::max(1e-6, sigma.xy), 2),
+          1.0 / std::pow(std::max(1e-6, sigma.yaw), 2)};
   Pose2D pose = prior;
-  if (options_.use_correlative) pose = correlativeSearch(field, pts, prior, &result);
+  if (options_.use_correlative) pose = correlativeSearch(field, pts, p, &result);
+  double best = cost(field, pts, p, pose);
   if (options_.use_gauss_newton) {
-    const Pose2D refined = gaussNewton(field, pts, pose);
-    // The refinement is sub-cell: after a grid search it may move by at most
-    // one search cell, else it slid along a blurred or eroded wall and the
-    // grid optimum is kept.
-    const bool local = !options_.use_correlative ||
-                       ((refined.position() - pose.position()).norm() <= field.resolution() &&
-                        std::abs(angleDifference(refined.yaw, pose.yaw)) <= options_.angular_step);
-    if (local) pose = refined;
+    const Pose2D refined = gaussNewton(field, pts, p, pose);
+    const double c = cost(field, pts, p, refined);
+    if (c < best) {
+      pose = refined;
+      best = c;
+    }
+  }
+  // Sanity check: a match the prior itself beats (an optimum of the rounded
+  // grid objective, or a refinement that slid away) is not taken.
+  if (cost(field, pts, p, prior) < best) {
+    pose = prior;
+    result.prior_kept = true;
   }
   result.pose = pose;
   result.score = score(field, pts, pose);
@@ -58,46 +89,73 @@ MatchResult ScanMatcher::match(const LikelihoodField& field,
   return result;
 }
 
+double ScanMatcher::cost(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& pts,
+                         const Prior& prior, const Pose2D& pose) const {
+  const double inv_two_var = 1.0 / (2.0 * field.sigma() * field.sigma());
+  double sum = 0.0;
+  for (const auto& q : pts) {
+    const double d = field.distance(pose.transformPoint(q), nullptr);
+    sum += 1.0 - std::exp(-d * d * inv_two_var);
+  }
+  return options_.point_weight * sum + prior.penalty(pose.x - prior.pose.x, pose.y - prior.pose.y,
+                                                     angleDifference(pose.yaw, prior.pose.yaw));
+}
+
+SearchWindow ScanMatcher::window(const PriorSigma& sigma, double resolution) const {
+  // A few prior sigmas: wide enough for the odometry's error, no wider, so
+  // that a similar place further off (the next door along a corridor) cannot
+  // win; at least one grid step.
+  const double step = std::max(1e-4, options_.angular_step);
+  return {std::clamp(options_.window_sigmas * sigma.xy, resolution,
+                     std::max(resolution, options_.linear_window)),
+          std::clamp(options_.window_sigmas * sigma.yaw, step,
+                     std::max(step, options_.angular_window))};
+}
+
 Pose2D ScanMatcher::correlativeSearch(const LikelihoodField& field,
-                                      const std::vector<Eigen::Vector2d>& pts, const Pose2D& prior,
+                                      const std::vector<Eigen::Vector2d>& pts, const Prior& prior,
                                       MatchResult* result) {
   const double res = field.resolution();
   const int block = field.block();
-  const int wc = std::max(1, static_cast<int>(std::ceil(options_.linear_window / res)));
   const double step = std::max(1e-4, options_.angular_step);
-  const int wa = static_cast<int>(std::ceil(options_.angular_window / step));
+  const SearchWindow half = window(prior.sigma, res);
+  const int wc = static_cast<int>(std::ceil(half.linear / res - 1e-9));
+  const int wa = static_cast<int>(std::ceil(half.angular / step - 1e-9));
   const int n_yaw = 2 * wa + 1;
   const std::size_t n = pts.size();
-  const double inv_n = 1.0 / static_cast<double>(n);
+  const double w = options_.point_weight;
+  const Pose2D& mean = prior.pose;
   // Cell of each point at each candidate yaw with zero translation offset.
   projected_.resize(static_cast<std::size_t>(n_yaw) * n);
   for (int a = 0; a < n_yaw; ++a) {
-    const Pose2D pose{prior.x, prior.y, prior.yaw + (a - wa) * step};
+    const Pose2D pose{mean.x, mean.y, mean.yaw + (a - wa) * step};
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d c = field.toCell(pose.transformPoint(pts[i]));
       projected_[a * n + i] = {static_cast<int>(std::lround(c.x())),
                                static_cast<int>(std::lround(c.y()))};
     }
   }
-  // Upper bounds of every translation block at every yaw.
+  // Upper bounds of every translation block at every yaw: the max-pooled
+  // score minus the smallest prior penalty inside the block.
   std::vector<Candidate> candidates;
   for (int a = 0; a < n_yaw; ++a) {
     const Eigen::Vector2i* cells = &projected_[a * n];
+    const double dyaw = (a - wa) * step;
     for (int dy = -wc; dy <= wc; dy += block) {
       for (int dx = -wc; dx <= wc; dx += block) {
         double sum = 0.0;
         for (std::size_t i = 0; i < n; ++i)
           sum += field.blockMax(cells[i].x() + dx, cells[i].y() + dy);
-        candidates.push_back({static_cast<float>(sum * inv_n), a, dx, dy});
+        const int nx = closestToZero(dx, std::min(dx + block - 1, wc));
+        const int ny = closestToZero(dy, std::min(dy + block - 1, wc));
+        candidates.push_back({w * sum - prior.penalty(nx * res, ny * res, dyaw), a, dx, dy});
       }
     }
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& l, const Candidate& r) { return l.bound > r.bound; });
-  // Branch and bound: the prior penalty is >= 0, so a block bound without it
-  // still bounds every penalised score inside the block.
-  double best = -1e9;
-  Pose2D best_pose = prior;
+  double best = -1e300;
+  Pose2D best_pose = mean;
   int evaluated = 0;
   for (const Candidate& c : candidates) {
     if (c.bound <= best) break;
@@ -109,12 +167,11 @@ Pose2D ScanMatcher::correlativeSearch(const LikelihoodField& field,
         for (std::size_t i = 0; i < n; ++i) sum += field.at(cells[i].x() + dx, cells[i].y() + dy);
         const double tx = dx * res;
         const double ty = dy * res;
-        const double s = sum * inv_n - options_.prior_weight_xy * (tx * tx + ty * ty) -
-                         options_.prior_weight_yaw * dyaw * dyaw;
+        const double s = w * sum - prior.penalty(tx, ty, dyaw);
         ++evaluated;
         if (s > best) {
           best = s;
-          best_pose = {prior.x + tx, prior.y + ty, normalizeAngle(prior.yaw + dyaw)};
+          best_pose = {mean.x + tx, mean.y + ty, normalizeAngle(mean.yaw + dyaw)};
         }
       }
     }
@@ -125,19 +182,16 @@ Pose2D ScanMatcher::correlativeSearch(const LikelihoodField& field,
 }
 
 Pose2D ScanMatcher::gaussNewton(const LikelihoodField& field,
-                                const std::vector<Eigen::Vector2d>& pts,
+                                const std::vector<Eigen::Vector2d>& pts, const Prior& prior,
                                 const Pose2D& start) const {
-  // Minimises sum_i (1 - M(S_i(xi)))^2 with M the interpolated field.
+  // IRLS on the distance d_i of each point to the map: the Welsch kernel
+  // 1 - exp(-d^2 / 2 sigma^2) (the field) weights a point by its field value,
+  // so far-off points (unmapped or moving objects) stop counting; the prior
+  // adds its information, which keeps the pose from sliding along a corridor.
+  const double var = field.sigma() * field.sigma();
+  const double w = options_.point_weight;
   Pose2D pose = start;
-  auto cost = [&](const Pose2D& p) {
-    double c = 0.0;
-    for (const auto& q : pts) {
-      const double r = 1.0 - field.interpolate(p.transformPoint(q), nullptr);
-      c += r * r;
-    }
-    return c;
-  };
-  double current = cost(pose);
+  double current = cost(field, pts, prior, pose);
   for (int it = 0; it < options_.gauss_newton_iterations; ++it) {
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
@@ -145,26 +199,40 @@ Pose2D ScanMatcher::gaussNewton(const LikelihoodField& field,
     const double sn = std::sin(pose.yaw);
     for (const auto& q : pts) {
       Eigen::Vector2d grad;
-      const double m = field.interpolate(pose.transformPoint(q), &grad);
+      const double d = field.distance(pose.transformPoint(q), &grad);
+      const double weight = w * std::exp(-d * d / (2.0 * var)) / var;
       const Eigen::Vector3d j(
           grad.x(), grad.y(),
           grad.x() * (-sn * q.x() - cs * q.y()) + grad.y() * (cs * q.x() - sn * q.y()));
-      h += j * j.transpose();
-      g += j * (1.0 - m);
+      h += weight * j * j.transpose();
+      g += weight * d * j;
     }
-    if (h.determinant() < 1e-12) break;
-    const Eigen::Vector3d delta = h.ldlt().solve(g);
-    // Keep steps within a cell or so: the field is only locally quadratic.
-    const double limit = 2.0 * field.resolution();
-    const double scale = std::min(1.0, limit / std::max(1e-12, delta.head<2>().norm()));
-    const Pose2D next{pose.x + scale * delta.x(), pose.y + scale * delta.y(),
-                      normalizeAngle(pose.yaw + std::clamp(delta.z(), -0.05, 0.05))};
-    const double next_cost = cost(next);
-    if (next_cost >= current) break;
-    const bool converged = delta.head<2>().norm() < 1e-4 && std::abs(delta.z()) < 1e-4;
-    pose = next;
-    current = next_cost;
-    if (converged) break;
+    h.diagonal() += Eigen::Vector3d(prior.info_xy, prior.info_xy, prior.info_yaw);
+    g += Eigen::Vector3d(prior.info_xy * (pose.x - prior.pose.x),
+                         prior.info_xy * (pose.y - prior.pose.y),
+                         prior.info_yaw * angleDifference(pose.yaw, prior.pose.yaw));
+    const Eigen::Vector3d delta = -h.ldlt().solve(g);
+    if (!delta.allFinite()) break;
+    // Keep steps within a cell or two: the field is only locally quadratic;
+    // halve them while they do not lower the cost.
+    double scale =
+        std::min(1.0, 2.0 * field.resolution() / std::max(1e-12, delta.head<2>().norm()));
+    scale = std::min(scale, 0.05 / std::max(1e-12, std::abs(delta.z())));
+    bool improved = false;
+    for (int halving = 0; halving < 4 && !improved; ++halving) {
+      const Pose2D next{pose.x + scale * delta.x(), pose.y + scale * delta.y(),
+                        normalizeAngle(pose.yaw + scale * delta.z())};
+      const double next_cost = cost(field, pts, prior, next);
+      improved = next_cost < current;
+      if (improved) {
+        pose = next;
+        current = next_cost;
+      } else {
+        scale *= 0.5;
+      }
+    }
+    if (!improved) break;
+    if (scale * delta.head<2>().norm() < 1e-4 && scale * std::abs(delta.z()) < 1e-5) break;
   }
   return pose;
 }

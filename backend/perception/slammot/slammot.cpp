@@ -1,8 +1,14 @@
 #include "backend/perception/slammot/slammot.h"
 
+#include <cmath>
 #include <utility>
 
 namespace attendant::perception {
+
+PriorSigma OdometryNoiseModel::of(const Pose2D& increment) const {
+  return {std::hypot(min_xy, trans * std::hypot(increment.x, increment.y)),
+          std::hypot(min_yaw, rot * std::abs(normalizeAngle(increment.yaw)))};
+}
 
 SlammotOptions SlammotOptions::fromConfig(const Config& config) {
   SlammotOptions o;
@@ -19,18 +25,23 @@ SlammotOptions SlammotOptions::fromConfig(const Config& config) {
   o.matcher.angular_window = config.getDouble("slammot.angular_window");
   o.matcher.angular_step = config.getDouble("slammot.angular_step");
   o.matcher.point_spacing = config.getDouble("slammot.point_spacing");
-  o.matcher.prior_weight_xy = config.getDouble("slammot.prior_weight_xy");
-  o.matcher.prior_weight_yaw = config.getDouble("slammot.prior_weight_yaw");
+  o.matcher.window_sigmas = config.getDouble("slammot.window_sigmas");
+  o.matcher.point_weight = config.getDouble("slammot.point_weight");
+  o.odometry.trans = config.getDouble("slammot.odometry_sigma_trans");
+  o.odometry.rot = config.getDouble("slammot.odometry_sigma_rot");
+  o.odometry.min_xy = config.getDouble("slammot.odometry_sigma_min_xy");
+  o.odometry.min_yaw = config.getDouble("slammot.odometry_sigma_min_yaw");
   o.matcher.gauss_newton_iterations =
       static_cast<int>(config.getInt("slammot.gauss_newton_iterations"));
   o.matcher.min_score = config.getDouble("slammot.min_score");
   o.moving.free_log_odds = config.getDouble("slammot.moving_free_log_odds");
   o.moving.clearance = config.getDouble("slammot.moving_clearance");
+  o.moving.segment_gap = config.getDouble("slammot.moving_segment_gap");
+  o.moving.max_size = config.getDouble("slammot.moving_max_size");
   o.field_sigma = config.getDouble("slammot.field_sigma");
   o.field_block = static_cast<int>(config.getInt("slammot.field_block"));
   o.field_radius = config.getDouble("slammot.field_radius");
   o.detect_moving = config.getBool("slammot.detect_moving");
-  o.mapping_gauss_newton = config.getBool("slammot.mapping_gauss_newton");
   return o;
 }
 
@@ -47,31 +58,24 @@ Status SlammotOptions::validate() const {
     return invalidArgument("slammot.moving_free_log_odds is below log_odds_min: never reached");
   }
   if (field_block < 1 || field_sigma <= 0.0) return invalidArgument("slammot: bad field options");
+  if (odometry.min_xy <= 0.0 || odometry.min_yaw <= 0.0) {
+    return invalidArgument("slammot: odometry_sigma_min_xy and _min_yaw must be > 0");
+  }
+  if (matcher.window_sigmas <= 0.0 || matcher.point_weight <= 0.0) {
+    return invalidArgument("slammot: window_sigmas and point_weight must be > 0");
+  }
   return Status::ok();
 }
 
-namespace {
-
-ScanMatcherOptions mappingMatcherOptions(const SlammotOptions& options) {
-  ScanMatcherOptions o = options.matcher;
-  o.use_gauss_newton = o.use_gauss_newton && options.mapping_gauss_newton;
-  return o;
-}
-
-}  // namespace
-
 Slammot::Slammot(const SlammotOptions& options)
-    : options_(options),
-      map_(options.grid),
-      matcher_(options.matcher),
-      mapping_matcher_(mappingMatcherOptions(options)),
-      detector_(options.moving) {}
+    : options_(options), map_(options.grid), matcher_(options.matcher), detector_(options.moving) {}
 
 void Slammot::startMapping(const Pose2D& initial_pose) {
   map_ = OccupancyGrid(options_.grid);
   field_ = LikelihoodField();
   pose_ = initial_pose;
   last_odometry_.reset();
+  pending_var_xy_ = pending_var_yaw_ = 0.0;
   localising_ = false;
 }
 
@@ -80,15 +84,40 @@ void Slammot::startLocalisation(OccupancyGrid map, const Pose2D& initial_pose) {
   field_.build(map_, options_.field_sigma, options_.field_block);
   pose_ = initial_pose;
   last_odometry_.reset();
+  pending_var_xy_ = pending_var_yaw_ = 0.0;
   localising_ = true;
+}
+
+void Slammot::buildLocalField(const std::vector<Eigen::Vector2d>& points, const Pose2D& predicted,
+                              const PriorSigma& sigma) {
+  // Only the cells the search can reach: every point moved by at most the
+  // linear window plus the angular window times its range, plus the field's
+  // reach (4 sigma) and the max-pooled block; within field_radius.
+  const SearchWindow half = matcher_.window(sigma, map_.resolution());
+  const double reach = 4.0 * options_.field_sigma + options_.field_block * map_.resolution();
+  Eigen::Vector2d lo = predicted.position();
+  Eigen::Vector2d hi = lo;
+  for (const auto& p : points) {
+    const Eigen::Vector2d w = predicted.transformPoint(p);
+    const double m = half.linear + half.angular * (w - predicted.position()).norm() + reach;
+    lo = lo.cwiseMin(w - Eigen::Vector2d(m, m));
+    hi = hi.cwiseMax(w + Eigen::Vector2d(m, m));
+  }
+  const Eigen::Vector2d r(options_.field_radius, options_.field_radius);
+  field_.build(map_, options_.field_sigma, options_.field_block,
+               lo.cwiseMax(predicted.position() - r), hi.cwiseMin(predicted.position() + r));
 }
 
 SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odometry) {
   SlammotResult out;
   // Predict with the odometry increment expressed in the previous base frame.
-  Pose2D predicted = pose_;
-  if (last_odometry_) predicted = pose_.compose(last_odometry_->inverse().compose(odometry));
+  const Pose2D increment = last_odometry_ ? last_odometry_->inverse().compose(odometry) : Pose2D{};
+  Pose2D predicted = pose_.compose(increment);
   predicted.yaw = normalizeAngle(predicted.yaw);
+  const PriorSigma step = options_.odometry.of(increment);
+  pending_var_xy_ += step.xy * step.xy;
+  pending_var_yaw_ += step.yaw * step.yaw;
+  const PriorSigma sigma{std::sqrt(pending_var_xy_), std::sqrt(pending_var_yaw_)};
   last_odometry_ = odometry;
   out.predicted = predicted;
   out.pose = predicted;
@@ -98,14 +127,12 @@ SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odo
       scanToPoints(scan, options_.grid.min_range, options_.grid.max_range, &beams);
   const bool have_map = !map_.empty();
   if (have_map) {
-    if (!localising_) {
-      const Eigen::Vector2d r(options_.field_radius, options_.field_radius);
-      field_.build(map_, options_.field_sigma, options_.field_block, predicted.position() - r,
-                   predicted.position() + r);
+    if (!localising_) buildLocalField(points, predicted, sigma);
+    out.match = matcher_.match(field_, points, predicted, sigma);
+    if (out.match.accepted) {
+      out.pose = out.match.pose;
+      pending_var_xy_ = pending_var_yaw_ = 0.0;
     }
-    out.match = localising_ ? matcher_.match(field_, points, predicted)
-                            : mapping_matcher_.match(field_, points, predicted);
-    if (out.match.accepted) out.pose = out.match.pose;
   }
   pose_ = out.pose;
   if (have_map && options_.detect_moving) {
@@ -116,6 +143,7 @@ SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odo
   if (!localising_ && (!have_map || out.match.accepted)) {
     map_.integrateScan(scan, out.pose, out.moving.beams);
   }
+  if (!have_map) pending_var_xy_ = pending_var_yaw_ = 0.0;  // the first pose is given
   return out;
 }
 

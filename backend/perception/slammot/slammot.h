@@ -1,7 +1,7 @@
 // SLAMMOT front end: occupancy-grid mapping with scan matching on an odometry
 // prior, or localisation in a frozen map, plus the moving-object candidates
 // (returns the static map does not explain) for the people tracker. Candidates
-// never update the map.
+// never mark the map occupied (their beams still free the space before them).
 #pragma once
 
 #include <optional>
@@ -18,20 +18,31 @@
 
 namespace attendant::perception {
 
+// How far the odometry increment between two scans may be off: the prior of
+// each match (and so its search window) comes from it. Per step, the sigma on
+// x and on y is hypot(min_xy, trans * |translation|), on yaw
+// hypot(min_yaw, rot * |rotation|); while matches are rejected the variances
+// add up.
+struct OdometryNoiseModel {
+  double trans = 0.1;      // fraction of the step length
+  double rot = 0.05;       // fraction of the step rotation
+  double min_xy = 0.01;    // m per step (slip, timing)
+  double min_yaw = 0.005;  // rad per step
+
+  PriorSigma of(const Pose2D& increment) const;
+};
+
 struct SlammotOptions {
   OccupancyGridOptions grid;
   ScanMatcherOptions matcher;
+  OdometryNoiseModel odometry;
   MovingObjectOptions moving;
   double field_sigma = 0.1;  // m, width of the likelihood field's Gaussian
   int field_block = 8;       // cells per side of the coarse (max-pooled) level
-  // m: the mapping-mode field covers the prior pose +- this (matching uses only
-  // the map near the robot, and rebuilding the whole field every scan is slow).
+  // m: the mapping-mode field covers at most the prior pose +- this (it is
+  // rebuilt every scan, over the cells the scan can reach in the search).
   double field_radius = 32.0;
   bool detect_moving = true;
-  // Gauss-Newton refinement in mapping mode. Off by default: on the CARMEN logs
-  // it let the self-built map drift (sub-cell slides along freshly written
-  // walls); it stays on in localisation.
-  bool mapping_gauss_newton = false;
 
   static SlammotOptions fromConfig(const Config& config);
   Status validate() const;
@@ -63,14 +74,20 @@ class Slammot {
   bool localising() const { return localising_; }
 
  private:
+  // Mapping mode: the likelihood field of the map around the scan.
+  void buildLocalField(const std::vector<Eigen::Vector2d>& points, const Pose2D& predicted,
+                       const PriorSigma& sigma);
+
   SlammotOptions options_;
   OccupancyGrid map_;
   LikelihoodField field_;
-  ScanMatcher matcher_;          // localisation
-  ScanMatcher mapping_matcher_;  // mapping: options.matcher with mapping_gauss_newton
+  ScanMatcher matcher_;
   MovingObjectDetector detector_;
   Pose2D pose_;
   std::optional<Pose2D> last_odometry_;
+  // Prior variances (m^2, rad^2) gathered since the last accepted match.
+  double pending_var_xy_ = 0.0;
+  double pending_var_yaw_ = 0.0;
   bool localising_ = false;
 };
 

@@ -1,8 +1,10 @@
 #include "backend/recognition/enrollment/user_model.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "backend/recognition/body/model_codec.h"
+#include "backend/recognition/body/skeleton_quality.h"
 
 namespace attendant::recognition {
 namespace {
@@ -166,12 +168,26 @@ std::optional<FaceScore> UserModel::scoreFace(const cv::Mat& prepared_face) cons
   return score.value();
 }
 
-std::optional<BodyScore> UserModel::scoreBody(
-    const std::vector<const msg::Skeleton*>& window) const {
+std::optional<BodyScore> UserModel::scoreBody(const std::vector<const msg::Skeleton*>& window,
+                                              int min_usable) const {
+  const auto usableFrames = [&](const auto& usable) {
+    return static_cast<int>(std::count_if(
+        window.begin(), window.end(), [&](const msg::Skeleton* frame) { return usable(*frame); }));
+  };
   if (body_.trained()) {
-    if (auto full = body_.scoreWindow(window)) return BodyScore{*full, true};
+    // The baseline method scores every frame; the improved one checks them.
+    int usable = static_cast<int>(window.size());
+    if (body_.options().method == BodyMethod::kImproved) {
+      const SkeletonQualityOptions& quality = body_.options().quality;
+      usable = usableFrames([&](const msg::Skeleton& f) { return isUsableFrame(f, quality); });
+    }
+    if (usable >= min_usable) {
+      if (auto full = body_.scoreWindow(window)) return BodyScore{*full, true};
+    }
   }
-  if (auto upper = upper_.scoreWindow(window)) return BodyScore{*upper, false};
+  if (usableFrames([&](const msg::Skeleton& f) { return upper_.usable(f); }) >= min_usable) {
+    if (auto upper = upper_.scoreWindow(window)) return BodyScore{*upper, false};
+  }
   return std::nullopt;
 }
 

@@ -67,7 +67,13 @@ class UserModel {
                                                         EnrollmentReport* report);
 
   std::optional<FaceScore> scoreFace(const cv::Mat& prepared_face) const;
-  std::optional<BodyScore> scoreBody(const std::vector<const msg::Skeleton*>& window) const;
+  // The full-body method when at least `min_usable` frames of the window
+  // pass its quality checks, else the upper-body method under the same
+  // condition, else nullopt: a median over a few frames (a turn, feet
+  // leaving the image) lands far from the user's sizes and would read as
+  // "someone else" rather than "not measured".
+  std::optional<BodyScore> scoreBody(const std::vector<const msg::Skeleton*>& window,
+                                     int min_usable = 1) const;
   std::optional<double> scoreDress(const DressSignature& signature) const;
 
   const std::string& name() const { return name_; }

@@ -38,7 +38,7 @@ struct FaceRecognizerOptions {
   int crop_width = 32;                     // px, prepared face size
   int crop_height = 40;                    // px
   double blur_sigma = 0.8;                 // px, Gaussian blur of the prepared face
-  double accept_distance = 0.5;            // normalised distance accepted as the target, 1
+  double accept_distance = 0.42;           // normalised distance accepted as the target, 1
   double raw_distance_threshold = 1000.0;  // thesis threshold, OpenCV units
 
   cv::Size cropSize() const { return {crop_width, crop_height}; }

@@ -151,7 +151,12 @@ Result<FusionResult> FuzzyFusion::fuse(const FusionInputs& inputs) {
   if (std::isnan(result.score)) {
     return internalError(source_ + ": no rule fired for these inputs");
   }
-  result.accepted = result.score >= accept_threshold_;
+  // An output of HIGH alone defuzzifies to its peak, the thesis' threshold
+  // 0.75, give or take rounding in the centroid sum (1e-15 either side,
+  // which made "HIGH" accepted in some frames and rejected in others). The
+  // thesis means HIGH to be accepted (one modality may fail), so the
+  // comparison forgives rounding.
+  result.accepted = result.score >= accept_threshold_ - kScoreRounding;
   for (const fl::Rule* rule : engine_->getRuleBlock(result.rule_block)->rules()) {
     const double a = rule->getActivationDegree();
     if (a > 0.0) result.fired.push_back({rule->getText(), a});
@@ -166,6 +171,27 @@ std::vector<std::string> FuzzyFusion::ruleTexts(const std::string& block_name) c
     texts.push_back(rule->getText());
   }
   return texts;
+}
+
+std::vector<MembershipCurve> FuzzyFusion::membershipCurves(const std::string& variable,
+                                                           int samples) const {
+  const fl::Variable* v = nullptr;
+  if (engine_->hasInputVariable(variable)) v = engine_->getInputVariable(variable);
+  if (engine_->hasOutputVariable(variable)) v = engine_->getOutputVariable(variable);
+  std::vector<MembershipCurve> curves;
+  if (v == nullptr) return curves;
+  const int n = std::max(2, samples);
+  const double lo = v->getMinimum();
+  const double hi = v->getMaximum();
+  for (const fl::Term* term : v->terms()) {
+    MembershipCurve curve{term->getName(), {}};
+    for (int i = 0; i < n; ++i) {
+      const double x = lo + (hi - lo) * i / (n - 1);
+      curve.points.emplace_back(x, static_cast<double>(term->membership(x)));
+    }
+    curves.push_back(std::move(curve));
+  }
+  return curves;
 }
 
 }  // namespace attendant::recognition

@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "backend/core/config/config.h"
@@ -30,10 +31,20 @@ constexpr const char* kBodyInput = "body_similarity";
 constexpr const char* kDressInput = "dress_similarity";
 constexpr const char* kUserScoreOutput = "user_score";
 constexpr const char* kFullRuleBlock = "full";
+// Defuzzified scores within this of the accept threshold count as reaching
+// it (centroid rounding; see fuse()), 1.
+constexpr double kScoreRounding = 1e-9;
+
+// One linguistic term of a variable sampled over the variable's range, for
+// plotting: (x, membership) pairs.
+struct MembershipCurve {
+  std::string term;
+  std::vector<std::pair<double, double>> points;
+};
 
 struct FuzzyFusionOptions {
   std::string rule_file;           // empty: see fll_locator.h
-  double accept_threshold = 0.75;  // user score accepted as the user, 1 (thesis 4.3.1)
+  double accept_threshold = 0.75;  // user score accepted as the user (>=, up to kScoreRounding), 1
 
   static FuzzyFusionOptions fromConfig(const Config& config);
 };
@@ -56,6 +67,11 @@ class FuzzyFusion {
   // Rule texts of a block ("full" or a marginal block such as
   // "without_face", "body_only"); empty for an unknown block.
   std::vector<std::string> ruleTexts(const std::string& block = kFullRuleBlock) const;
+  // The terms of an input or output variable (kFaceInput, ..,
+  // kUserScoreOutput) as fuzzylite evaluates them, at `samples` evenly
+  // spaced points over its range; empty for an unknown variable.
+  std::vector<MembershipCurve> membershipCurves(const std::string& variable,
+                                                int samples = 101) const;
   double acceptThreshold() const { return accept_threshold_; }
   const std::string& source() const { return source_; }
 

@@ -1,19 +1,39 @@
 #include "backend/recognition/stage/recognition_stage.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "backend/core/logging.h"
 #include "backend/recognition/enrollment/enrollment_store.h"
 #include "backend/recognition/enrollment/stored_user_model.h"
 
 namespace attendant::recognition {
+namespace {
+
+double medianScore(const std::deque<std::pair<Stamp, double>>& scores) {
+  std::vector<double> values;
+  values.reserve(scores.size());
+  for (const auto& [stamp, score] : scores) values.push_back(score);
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(mid), values.end());
+  if (values.size() % 2 == 1) return values[mid];
+  return 0.5 *
+         (values[mid] + *std::max_element(values.begin(), values.begin() + static_cast<long>(mid)));
+}
+
+}  // namespace
 
 RecognitionStageOptions RecognitionStageOptions::fromConfig(const Config& config) {
   RecognitionStageOptions options;
   options.face_rate = config.getDouble("following.recognition.face_rate");
   options.face_hold = config.getDouble("following.recognition.face_hold");
+  options.body_memory = config.getDouble("following.recognition.body_memory");
   options.forget_after = config.getDouble("following.recognition.forget_after");
   options.body_window = static_cast<int>(config.getInt("recognition.body.window"));
+  options.body_min_usable = std::max(
+      1, static_cast<int>(std::ceil(config.getDouble("recognition.body.min_usable_fraction") *
+                                    options.body_window)));
   return options;
 }
 
@@ -149,10 +169,11 @@ void RecognitionStage::publishEvent(Stamp stamp, const std::string& kind,
 void RecognitionStage::useModel(std::unique_ptr<UserModel> model, const EnrollmentReport& report) {
   model_ = std::move(model);
   report_ = report;
-  // Face scores held from the previous model mean nothing for this one.
+  // Scores held from the previous model mean nothing for this one.
   for (auto& [id, history] : bodies_) {
     history.face.reset();
     history.has_face_try = false;
+    history.body_scores.clear();
   }
 }
 
@@ -239,9 +260,19 @@ void RecognitionStage::process(const msg::Skeletons& skeletons, const msg::RawIm
       }
       std::vector<const msg::Skeleton*> window;
       for (const auto& frame : history.frames) window.push_back(&frame);
-      if (auto body_score = model_->scoreBody(window)) {
+      if (auto body_score = model_->scoreBody(window, options_.body_min_usable)) {
+        history.body_scores.emplace_back(stamp, body_score->similarity);
+      }
+      // Body sizes do not change: the scores of this body id's recent
+      // windows measure the same thing, and their median carries over turns
+      // and close approaches, when the window is unusable.
+      while (!history.body_scores.empty() &&
+             (stamp - history.body_scores.front().first).toSeconds() > options_.body_memory) {
+        history.body_scores.pop_front();
+      }
+      if (!history.body_scores.empty()) {
         person.has_body = true;
-        person.body_similarity = body_score->similarity;
+        person.body_similarity = medianScore(history.body_scores);
         inputs.body_similarity = person.body_similarity;
       }
       if (seen.dress.valid.any()) {

@@ -3,7 +3,12 @@
 // joint (Fisherfaces), the body size over the body's last frames (SVM) and
 // the dress colour (cosine with Z(0)), fused by the fuzzy rule base; it
 // publishes /recognition/scores and /recognition/fusion, each person tagged
-// with the laser track the people stage associated with the skeleton.
+// with the laser track the people stage associated with the skeleton. A
+// body-size score needs enough frames of the window that pass the method's
+// quality checks, and the body similarity published is the median of the
+// body id's window scores over the last body_memory seconds, so it stands
+// in while the window is unusable (a turn, hands leaving the image) and one
+// odd window does not decide. The face score is held too (face_hold).
 //
 // The user model comes from the enrollment store (enrollment.store_path,
 // enrollment.user) or, without a store, from enrollment frames handed in at
@@ -42,7 +47,11 @@ struct EnrollmentFrame {
 struct RecognitionStageOptions {
   double face_rate = 10.0;    // Hz, face detections per body
   double face_hold = 0.5;     // s, a face score is reused this long when not re-detected
+  double body_memory = 10.0;  // s, window scores of one body id pooled by their median
   int body_window = 15;       // frames per body-size decision
+  // Frames of the window that must pass the body method's quality checks
+  // for a body score, 1 (recognition.body.min_usable_fraction x window).
+  int body_min_usable = 9;
   double forget_after = 1.0;  // s, a body id unseen this long is dropped
 
   static RecognitionStageOptions fromConfig(const Config& config);
@@ -75,6 +84,9 @@ class RecognitionStage final : public Stage {
     std::optional<FaceScore> face;
     cv::Rect face_rect;
     Stamp face_stamp;
+    // The window scores of this body id (one person: the tracker gives a
+    // re-acquired person a new id) over the last body_memory seconds.
+    std::deque<std::pair<Stamp, double>> body_scores;
   };
 
   Status buildModel(StageContext& context);

@@ -32,3 +32,19 @@ foreach(scenario default follow_lobby follow_crowded follow_corner shopping_trip
                    --out ${CMAKE_CURRENT_BINARY_DIR}/frames --at 3)
   set_tests_properties(sim_frames_${scenario} PROPERTIES LABELS sim_frames)
 endforeach()
+
+# attendant-eval legs / slam on the shared laser data: short runs and bad
+# input (backend), the whole-data targets (evaluation).
+attendant_test(test_laser_eval_cli
+  SOURCES laser_eval_cli_test.cpp
+  DEPENDS attendant_perception_slammot nlohmann_json::nlohmann_json
+  LABELS backend)
+attendant_test(test_laser_eval_full
+  SOURCES laser_eval_full_test.cpp
+  DEPENDS attendant_perception_slammot nlohmann_json::nlohmann_json
+  LABELS evaluation)
+foreach(laser_test test_laser_eval_cli test_laser_eval_full)
+  target_compile_definitions(${laser_test} PRIVATE
+    ATTENDANT_EVAL_BIN="$<TARGET_FILE:attendant-eval>")
+  add_dependencies(${laser_test} attendant-eval)
+endforeach()

@@ -64,6 +64,31 @@ TEST(EvalCliTest, UsageErrorsExitWithTwo) {
             2);
 }
 
+TEST(EvalCliTest, RecognitionUsageErrorsExitWithTwo) {
+  const std::string scenario = testing::sourceDir() + "/sessions/scenarios/recognition_crowd.yaml";
+  CliRun r = runEval("recognition --scenario /nonexistent/crowd.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/crowd.yaml"), std::string::npos) << r.err;
+  r = runEval("recognition --duration 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--scenario"), std::string::npos) << r.err;
+  for (const char* duration : {"0", "soon", "40000"}) {
+    r = runEval("recognition --scenario " + scenario + " --duration " + duration);
+    EXPECT_EQ(r.exit_code, 2) << duration;
+    EXPECT_NE(r.err.find("--duration"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(runEval("recognition --scenario " + scenario + " --frobnicate").exit_code, 2);
+  r = runEval("recognition --scenario " + scenario + " --set no.such=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no.such"), std::string::npos) << r.err;
+  const std::string dir = testing::scratchDir("EvalCliTest_recognition_bad_scenario");
+  std::ofstream(dir + "/bad.yaml") << "name: bad\nrobot: {type: diff_drive, pose: [0, 0, 0]}\n"
+                                      "crowd: 5\n";
+  r = runEval("recognition --scenario " + dir + "/bad.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
+}
+
 TEST(EvalCliTest, FuseAndConfusionPrintJson) {
   CliRun r = runEval("fuse --face-distance 0.412 --body 0.991 --dress 0.675 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,6 +1,6 @@
 // Fuzzy fusion against hand-computed Mamdani inference. Membership
 // functions of resources/fusion/user_fusion.fll:
-//   face_distance:  LOW trap(0, 0, .45, .55)  MEDIUM tri(.45, .55, .65)  HIGH trap(.55, .65, 1, 1)
+//   face_distance:  LOW trap(0, 0, .42, .48)  MEDIUM tri(.42, .48, .62)  HIGH trap(.48, .62, 1, 1)
 //   body, dress:    LOW trap(0, 0, .25, .45)  MEDIUM tri(.25, .45, .65)  HIGH trap(.45, .65, 1, 1)
 //   user_score:     triangles VL(-.25,0,.25) L(0,.25,.5) M(.25,.5,.75) H(.5,.75,1) VH(.75,1,1.25)
 // AND = min, implication = min (clipping), aggregation = max, centroid on [0, 1].
@@ -72,7 +72,7 @@ TEST(FuzzyFusionTest, ThesisWorkedExampleGivesPoint917) {
   std::unique_ptr<FuzzyFusion> fusion = loadFusion();
   ASSERT_NE(fusion, nullptr);
   // Figure 2-17: face 0.412, body 0.991, dress 0.675 -> 0.917.
-  // face LOW = 1 (0.412 <= .45), MEDIUM 0; body HIGH = 1; dress HIGH = 1
+  // face LOW = 1 (0.412 <= .42), MEDIUM 0; body HIGH = 1; dress HIGH = 1
   // (0.675 >= .65), MEDIUM 0. Only "all good -> VERY_HIGH" fires, at 1;
   // the centroid of VH on [.75, 1] is .75 + (2/3) .25 = 0.9167.
   Result<FusionResult> r = fusion->fuse({0.412, 0.991, 0.675});
@@ -88,14 +88,14 @@ TEST(FuzzyFusionTest, ThesisWorkedExampleGivesPoint917) {
 TEST(FuzzyFusionTest, EightRulesAtHalfStrength) {
   std::unique_ptr<FuzzyFusion> fusion = loadFusion();
   ASSERT_NE(fusion, nullptr);
-  // face 0.50: LOW (.55-.50)/.10 = .5, MEDIUM (.50-.45)/.10 = .5
+  // face 0.45: LOW (.48-.45)/.06 = .5, MEDIUM (.45-.42)/.06 = .5
   // body 0.55: MEDIUM (.65-.55)/.20 = .5, HIGH (.55-.45)/.20 = .5
   // dress 0.35: LOW (.45-.35)/.20 = .5, MEDIUM (.35-.25)/.20 = .5
   // 2 x 2 x 2 rules, each min = .5. Consequents: face LOW & body HIGH -> HIGH
   // (tables 2-6 and 2-7), the other six -> MEDIUM. max(M, H) clipped at .5
   // is flat at .5 from .375 to .875 with ramps .25-.375 and .875-1:
   // symmetric about .625, the centroid.
-  Result<FusionResult> r = fusion->fuse({0.50, 0.55, 0.35});
+  Result<FusionResult> r = fusion->fuse({0.45, 0.55, 0.35});
   ASSERT_TRUE(r.isOk());
   const std::map<std::string, double> fired = firedMap(r.value());
   ASSERT_EQ(fired.size(), 8u);
@@ -110,7 +110,7 @@ TEST(FuzzyFusionTest, EightRulesAtHalfStrength) {
 TEST(FuzzyFusionTest, UnequalActivations) {
   std::unique_ptr<FuzzyFusion> fusion = loadFusion();
   ASSERT_NE(fusion, nullptr);
-  // face 0.60: MEDIUM (.65-.60)/.10 = .5, HIGH (.60-.55)/.10 = .5
+  // face 0.55: MEDIUM (.62-.55)/.14 = .5, HIGH (.55-.48)/.14 = .5
   // body 0.70: HIGH 1 (MEDIUM 0 above .65)
   // dress 0.30: LOW (.45-.30)/.20 = .75, MEDIUM (.30-.25)/.20 = .25
   //   M,H,L -> min(.5, 1, .75) = .5  MEDIUM  (2-7: face M, body H)
@@ -120,7 +120,7 @@ TEST(FuzzyFusionTest, UnequalActivations) {
   // max(L, M) clipped at .5: ramp 0-.125, flat .125-.625, ramp .625-.75.
   // Areas .03125 (centroid .0833), .25 (.375), .03125 (.6667):
   // (.0026 + .09375 + .02083) / .3125 = .375.
-  Result<FusionResult> r = fusion->fuse({0.60, 0.70, 0.30});
+  Result<FusionResult> r = fusion->fuse({0.55, 0.70, 0.30});
   ASSERT_TRUE(r.isOk());
   const std::map<std::string, double> fired = firedMap(r.value());
   ASSERT_EQ(fired.size(), 4u);
@@ -129,6 +129,21 @@ TEST(FuzzyFusionTest, UnequalActivations) {
   EXPECT_NEAR(fired.at(rule("HIGH", "HIGH", "LOW", "LOW")), 0.5, 1e-12);
   EXPECT_NEAR(fired.at(rule("HIGH", "HIGH", "MEDIUM", "MEDIUM")), 0.25, 1e-12);
   EXPECT_NEAR(r->score, 0.375, 2e-3);
+}
+
+TEST(FuzzyFusionTest, HighAloneIsAccepted) {
+  std::unique_ptr<FuzzyFusion> fusion = loadFusion();
+  ASSERT_NE(fusion, nullptr);
+  // face .70 (HIGH 1: a poor match), body and dress .90 (HIGH 1): only
+  // "face L, body H, dress H -> HIGH" (table 2-5) fires. HIGH's centroid is
+  // its peak, the threshold .75, give or take rounding in the centroid sum;
+  // the thesis accepts it (one modality may fail).
+  Result<FusionResult> r = fusion->fuse({0.70, 0.90, 0.90});
+  ASSERT_TRUE(r.isOk());
+  ASSERT_EQ(r->fired.size(), 1u);
+  EXPECT_EQ(r->fired[0].rule, rule("HIGH", "HIGH", "HIGH", "HIGH"));
+  EXPECT_NEAR(r->score, 0.75, 1e-9);
+  EXPECT_TRUE(r->accepted);
 }
 
 TEST(FuzzyFusionTest, MissingFaceIsMarginalised) {
@@ -230,6 +245,32 @@ TEST(FllLocatorTest, OverridesWinAndMustExist) {
   r = findFusionRuleFile("");
   ASSERT_TRUE(r.isOk()) << r.status().message();
   EXPECT_NE(r.value().find("fusion/user_fusion.fll"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace attendant::recognition
+
+namespace attendant::recognition {
+namespace {
+
+// The console plots the terms as fuzzylite evaluates them: the face sets of
+// the FLL file (LOW trapezoid 0-0.42-0.48, MEDIUM triangle 0.42-0.48-0.62).
+TEST(FuzzyFusionTest, MembershipCurvesSampleTheFllTerms) {
+  const auto fusion = loadFusion();
+  ASSERT_TRUE(fusion);
+  const std::vector<MembershipCurve> face = fusion->membershipCurves(kFaceInput, 101);
+  ASSERT_EQ(face.size(), 3u);
+  EXPECT_EQ(face[0].term, "LOW");
+  EXPECT_EQ(face[1].term, "MEDIUM");
+  ASSERT_EQ(face[0].points.size(), 101u);
+  EXPECT_DOUBLE_EQ(face[0].points.front().first, 0.0);
+  EXPECT_DOUBLE_EQ(face[0].points.back().first, 1.0);
+  EXPECT_DOUBLE_EQ(face[0].points[40].second, 1.0);   // x 0.40: fully LOW
+  EXPECT_NEAR(face[0].points[45].second, 0.5, 1e-9);  // x 0.45: halfway down
+  EXPECT_NEAR(face[1].points[45].second, 0.5, 1e-9);  // and halfway up MEDIUM
+  EXPECT_DOUBLE_EQ(face[2].points[100].second, 1.0);  // x 1: HIGH
+  EXPECT_EQ(fusion->membershipCurves(kUserScoreOutput, 11).size(), 5u);
+  EXPECT_TRUE(fusion->membershipCurves("no_such_variable").empty());
 }
 
 }  // namespace

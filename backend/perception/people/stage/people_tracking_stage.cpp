@@ -59,6 +59,7 @@ std::optional<Pose2D> PeopleTrackingStage::odometryAt(Stamp stamp) const {
 void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
   track_body_.clear();
   camera_only_.clear();
+  supported_.clear();
   camera_only_stamp_ = skeletons.header.stamp;
   const auto odom = odometryAt(skeletons.header.stamp);
   if (!odom) return;
@@ -90,13 +91,17 @@ void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const int j = row_to_col[i];
       if (j < 0 || cost(static_cast<Eigen::Index>(i), j) >= kUnassigned) continue;
-      track_body_[tracks[static_cast<std::size_t>(j)]->id] = bodies[i];
+      const std::uint32_t track_id = tracks[static_cast<std::size_t>(j)]->id;
+      track_body_[track_id] = bodies[i];
       matched[i] = true;
+      // Applied after the assignment, which reads the tracks it matched.
+      supported_.push_back(track_id);
     }
   }
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!matched[i]) camera_only_[bodies[i]] = hips[i];
   }
+  for (std::uint32_t id : supported_) tracker_->supportByCamera(id, skeletons.header.stamp);
 }
 
 void PeopleTrackingStage::publish(Stamp stamp) {

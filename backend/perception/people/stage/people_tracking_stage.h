@@ -53,6 +53,7 @@ class PeopleTrackingStage final : public Stage {
   std::vector<std::shared_ptr<const msg::Odometry>> odometry_history_;
   std::map<std::uint32_t, std::uint32_t> track_body_;     // track id -> body id seen with it
   std::map<std::uint32_t, Eigen::Vector2d> camera_only_;  // body id -> odom position, no track
+  std::vector<std::uint32_t> supported_;                  // tracks a skeleton was associated with
   Stamp camera_only_stamp_;                               // the skeleton frame camera_only_ is from
   std::uint32_t user_track_ = 0;
   HungarianSolver solver_;

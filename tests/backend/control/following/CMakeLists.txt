@@ -1,6 +1,7 @@
 attendant_test(test_control_following
   SOURCES
     follow_state_machine_test.cpp
+    follow_state_graph_test.cpp
     follow_controller_test.cpp
   DEPENDS attendant_control_following
   LABELS backend)

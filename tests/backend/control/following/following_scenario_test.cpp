@@ -40,9 +40,26 @@ TEST(FollowingScenario, CrowdedFollowsNobodyElse) {
   std::cout << "follow_crowded: " << m.enrollment << "\n  " << m.summary() << "\n";
   ASSERT_GT(m.following_samples, 0) << "never followed";
   EXPECT_EQ(m.wrong_person_events, 0);
+  EXPECT_EQ(m.user_id_switches, 0);
   EXPECT_GT(m.user_distance_min, 0.8);
   EXPECT_LT(m.far(), 0.01);
   EXPECT_GT(m.accuracy(), 0.8);
+  if (HasFailure()) printEvents(m);
+}
+
+// Issue 6: a stranger steps between robot and user at the first shop, the
+// user stops twice and turns back at the end: nobody else is followed and
+// the user's track keeps its id.
+TEST(FollowingScenario, ShoppingTripKeepsTheUser) {
+  ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
+  FollowMetrics m = runFollowScenario({"shopping_trip.yaml", std::nullopt, 0.0, {}});
+  ASSERT_TRUE(m.created) << m.error;
+  writeTraceIfRequested(m, "shopping_trip");
+  std::cout << "shopping_trip: " << m.enrollment << "\n  " << m.summary() << "\n";
+  ASSERT_GT(m.following_samples, 0) << "never followed";
+  EXPECT_EQ(m.wrong_person_events, 0);
+  EXPECT_EQ(m.user_id_switches, 0);
+  EXPECT_GT(m.user_distance_min, 0.8);
   if (HasFailure()) printEvents(m);
 }
 

@@ -66,6 +66,32 @@ TEST(PeopleTracker, TentativeTrackDiesQuicklyConfirmedOneCoasts) {
   EXPECT_EQ(tracker.tracks()[0].id, 3u);
 }
 
+// Weak legs alone keep a track for weak_max_duration; a skeleton the camera
+// sees on it keeps it longer (a person standing with the feet together),
+// clutter with no one on it does not stay.
+TEST(PeopleTracker, WeakLegsAloneKeepATrackOnlyWhileTheCameraSeesSomeoneThere) {
+  PeopleTrackerOptions options;
+  options.weak_max_duration = 1.0;
+  PeopleTracker supported(options);
+  PeopleTracker clutter(options);
+  const Eigen::Vector2d here(2.0, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    supported.update(at(k), {here});
+    clutter.update(at(k), {here});
+  }
+  ASSERT_TRUE(supported.tracks()[0].confirmed);
+  // Weak detections only from step 5 on (last strong at step 4).
+  for (int k = 5; k <= 30; ++k) {
+    supported.update(at(k), {}, {here});
+    clutter.update(at(k), {}, {here});
+    supported.supportByCamera(1, at(k));
+  }
+  EXPECT_NE(find(supported, 1), nullptr) << "in the camera's view: kept";
+  EXPECT_EQ(find(clutter, 1), nullptr) << "2.6 s on weak legs alone: dropped";
+  supported.supportByCamera(99, at(31));  // an unknown id changes nothing
+  EXPECT_EQ(supported.tracks().size(), 1u);
+}
+
 TEST(PeopleTracker, GatingRejectsFarDetections) {
   PeopleTrackerOptions options;
   options.max_gate_distance = 1.0;

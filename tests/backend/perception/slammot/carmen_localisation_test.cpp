@@ -26,9 +26,9 @@ TEST(CarmenLocalisationTest, IntelWithNoisyOdometryStaysWithin15cm) {
     truth.push_back(s.pose);
   }
   Rng rng(20260314);
-  const std::vector<Pose2D> odometry = testing::noisyOdometry(truth, 0.10, 0.03, rng);
+  const std::vector<Pose2D> odometry = noisyOdometry(truth, 0.10, 0.03, rng);
   // Sanity: the injected noise alone drifts far beyond the target.
-  const double odometry_ate = testing::absoluteTrajectoryError(odometry, truth, false);
+  const double odometry_ate = absoluteTrajectoryError(odometry, truth, false);
   EXPECT_GT(odometry_ate, 0.5);
 
   Slammot slam(options);
@@ -40,8 +40,8 @@ TEST(CarmenLocalisationTest, IntelWithNoisyOdometryStaysWithin15cm) {
     if (i > 0 && !r.match.accepted) ++rejected;
     estimate.push_back(r.pose);
   }
-  const double ate = testing::absoluteTrajectoryError(estimate, truth, false);
-  const double ate_aligned = testing::absoluteTrajectoryError(estimate, truth, true);
+  const double ate = absoluteTrajectoryError(estimate, truth, false);
+  const double ate_aligned = absoluteTrajectoryError(estimate, truth, true);
   std::printf(
       "intel localisation: %zu scans, odometry ATE %.3f m, localisation ATE %.4f m "
       "(aligned %.4f m), %d rejected matches\n",

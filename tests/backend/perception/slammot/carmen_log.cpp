@@ -2,7 +2,6 @@
 
 #include <zlib.h>
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -42,56 +41,6 @@ msg::LaserScan toLaserScan(const CarmenScan& scan) {
   out.ranges = scan.ranges;
   out.header.stamp = Stamp::fromSeconds(scan.stamp);
   return out;
-}
-
-std::vector<Pose2D> noisyOdometry(const std::vector<Pose2D>& truth, double translation_fraction,
-                                  double rotation_fraction, Rng& rng) {
-  std::vector<Pose2D> out;
-  if (truth.empty()) return out;
-  out.push_back(truth.front());
-  for (std::size_t i = 1; i < truth.size(); ++i) {
-    const Pose2D d = truth[i - 1].inverse().compose(truth[i]);
-    const double trans = std::hypot(d.x, d.y);
-    const double rot = std::abs(normalizeAngle(d.yaw));
-    const Pose2D noisy{d.x + rng.normal(0.0, translation_fraction * trans),
-                       d.y + rng.normal(0.0, translation_fraction * trans),
-                       d.yaw + rng.normal(0.0, rotation_fraction * rot)};
-    Pose2D next = out.back().compose(noisy);
-    next.yaw = normalizeAngle(next.yaw);
-    out.push_back(next);
-  }
-  return out;
-}
-
-double absoluteTrajectoryError(const std::vector<Pose2D>& estimate,
-                               const std::vector<Pose2D>& truth, bool aligned) {
-  const std::size_t n = std::min(estimate.size(), truth.size());
-  if (n == 0) return 0.0;
-  Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
-  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
-  if (aligned) {
-    Eigen::Vector2d me = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      me += estimate[i].position();
-      mt += truth[i].position();
-    }
-    me /= static_cast<double>(n);
-    mt /= static_cast<double>(n);
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      cov += (truth[i].position() - mt) * (estimate[i].position() - me).transpose();
-    }
-    Eigen::JacobiSVD<Eigen::Matrix2d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix2d s = Eigen::Matrix2d::Identity();
-    if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) s(1, 1) = -1;
-    rotation = svd.matrixU() * s * svd.matrixV().transpose();
-    translation = mt - rotation * me;
-  }
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sum += (rotation * estimate[i].position() + translation - truth[i].position()).squaredNorm();
-  }
-  return std::sqrt(sum / static_cast<double>(n));
 }
 
 }  // namespace attendant::perception::testing

@@ -1,14 +1,17 @@
 // Test-only reader of CARMEN logs (FLASER and ODOM lines, gzip or plain text)
-// and the evaluation helpers (noisy odometry, ATE) shared by the slammot tests
-// and the benchmark. Not the project's importer: kept private on purpose.
+// shared by the slammot tests. Not the project's importer: kept private on
+// purpose. The evaluation helpers (noisy odometry, ATE) are the library's
+// (backend/perception/slammot/odometry_noise.h, trajectory_error.h), the same
+// ones attendant-eval slam uses.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "backend/core/geometry.h"
-#include "backend/core/rng.h"
 #include "backend/msgs/sensor_msgs.h"
+#include "backend/perception/slammot/odometry_noise.h"
+#include "backend/perception/slammot/trajectory_error.h"
 
 namespace attendant::perception::testing {
 
@@ -25,16 +28,5 @@ std::vector<CarmenScan> readCarmenLog(const std::string& path);
 // The scan as a LaserScan in the laser (= base) frame: beams from -90 deg in
 // steps of 180 deg / n (the CARMEN front-laser convention).
 msg::LaserScan toLaserScan(const CarmenScan& scan);
-
-// Odometry built by composing the ground-truth increments with Gaussian
-// noise: per step, sigma = translation_fraction * |dt| on x and y and
-// rotation_fraction * |dyaw| on yaw.
-std::vector<Pose2D> noisyOdometry(const std::vector<Pose2D>& truth, double translation_fraction,
-                                  double rotation_fraction, Rng& rng);
-
-// RMSE (m) of the positions after the rigid 2D alignment (Horn/Umeyama, no
-// scale) of `estimate` onto `truth`; `aligned` false: no alignment.
-double absoluteTrajectoryError(const std::vector<Pose2D>& estimate,
-                               const std::vector<Pose2D>& truth, bool aligned);
 
 }  // namespace attendant::perception::testing

@@ -26,8 +26,7 @@ struct RunStats {
 
 RunStats runOnce(const std::vector<testing::CarmenScan>& scans, const std::vector<Pose2D>& odometry,
                  const std::vector<Pose2D>& truth, const OccupancyGrid* map,
-                 SlammotOptions options) {
-  options.detect_moving = false;
+                 const SlammotOptions& options) {
   Slammot slam(options);
   if (map) {
     slam.startLocalisation(*map, truth.front());
@@ -45,8 +44,8 @@ RunStats runOnce(const std::vector<testing::CarmenScan>& scans, const std::vecto
   const auto t1 = std::chrono::steady_clock::now();
   out.ms_per_scan = std::chrono::duration<double, std::milli>(t1 - t0).count() /
                     static_cast<double>(scans.size());
-  out.ate = testing::absoluteTrajectoryError(estimate, truth, false);
-  out.ate_aligned = testing::absoluteTrajectoryError(estimate, truth, true);
+  out.ate = absoluteTrajectoryError(estimate, truth, false);
+  out.ate_aligned = absoluteTrajectoryError(estimate, truth, true);
   return out;
 }
 
@@ -68,14 +67,15 @@ TEST_P(CarmenEvaluation, SlamAndLocalisation) {
     logged.push_back(s.odometry);
   }
   Rng rng(20260314);
-  const std::vector<Pose2D> noisy = testing::noisyOdometry(truth, 0.10, 0.03, rng);
+  const std::vector<Pose2D> noisy = noisyOdometry(truth, 0.10, 0.03, rng);
   RunStats odo;
-  odo.ate = testing::absoluteTrajectoryError(noisy, truth, false);
-  odo.ate_aligned = testing::absoluteTrajectoryError(noisy, truth, true);
+  odo.ate = absoluteTrajectoryError(noisy, truth, false);
+  odo.ate_aligned = absoluteTrajectoryError(noisy, truth, true);
   std::printf("%-14s %zu scans\n", name.c_str(), scans.size());
   print(name.c_str(), "noisy odometry alone", odo);
 
   SlammotOptions options;
+  options.detect_moving = false;
   const RunStats slam_noisy = runOnce(scans, noisy, truth, nullptr, options);
   print(name.c_str(), "SLAM, noisy odometry", slam_noisy);
   const RunStats slam_logged = runOnce(scans, logged, truth, nullptr, options);
@@ -92,15 +92,19 @@ TEST_P(CarmenEvaluation, SlamAndLocalisation) {
         runOnce(scans, noisy, truth, &map, loc_corr));
   SlammotOptions gn_only = options;
   gn_only.matcher.use_correlative = false;
-  gn_only.mapping_gauss_newton = true;
   print(name.c_str(), "SLAM noisy, Gauss-Newton only",
         runOnce(scans, noisy, truth, nullptr, gn_only));
-  SlammotOptions with_gn = options;
-  with_gn.mapping_gauss_newton = true;
-  print(name.c_str(), "SLAM noisy, correlative + Gauss-Newton",
-        runOnce(scans, noisy, truth, nullptr, with_gn));
+  SlammotOptions correlative_only = options;
+  correlative_only.matcher.use_gauss_newton = false;
+  print(name.c_str(), "SLAM noisy, correlative only",
+        runOnce(scans, noisy, truth, nullptr, correlative_only));
+  SlammotOptions moving = options;
+  moving.detect_moving = true;
+  const RunStats slam_moving = runOnce(scans, noisy, truth, nullptr, moving);
+  print(name.c_str(), "SLAM noisy, moving objects left out", slam_moving);
 
   EXPECT_LT(slam_noisy.ate_aligned, odo.ate_aligned);
+  EXPECT_LT(slam_moving.ate_aligned, odo.ate_aligned);
   EXPECT_LT(loc.ate, odo.ate);
 }
 

@@ -175,6 +175,23 @@ TEST_F(StoredUserModelTest, StoredModelScoresIdenticallyWithoutRetraining) {
   EXPECT_EQ(b.train_ms, a.train_ms);
 }
 
+TEST_F(StoredUserModelTest, ABodyScoreNeedsEnoughUsableFrames) {
+  auto loaded = load("alice");
+  ASSERT_TRUE(loaded.isOk()) << loaded.status().toString();
+  const UserModel& model = *loaded.value().model;
+  // A turn: the left wrist is hidden (inferred) in 7 of the 15 frames, which
+  // both body-size methods then skip.
+  auto frames = syntheticTake(1.0, 15, 902);
+  for (int k = 0; k < 7; ++k) {
+    frames[k].states[static_cast<int>(msg::Joint::kWristLeft)] = msg::JointState::kInferred;
+  }
+  std::vector<const msg::Skeleton*> window;
+  for (const auto& f : frames) window.push_back(&f);
+  EXPECT_TRUE(model.scoreBody(window).has_value());
+  EXPECT_TRUE(model.scoreBody(window, 8).has_value());
+  EXPECT_FALSE(model.scoreBody(window, 9).has_value());
+}
+
 TEST_F(StoredUserModelTest, ChangedParametersOrSamplesRetrain) {
   ASSERT_TRUE(load("alice").isOk());
   fixture_.training.options.upper_body.svm.c = 2.0;
