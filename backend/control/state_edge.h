@@ -3,7 +3,9 @@
 // name such as "GO_FORWARD" or an event/condition such as "collision").
 #pragma once
 
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace attendant::control {
@@ -19,5 +21,15 @@ struct StateEdge {
 };
 
 using StateGraph = std::vector<StateEdge>;
+
+inline bool hasEdge(const StateGraph& graph, const StateEdge& edge) {
+  return std::find(graph.begin(), graph.end(), edge) != graph.end();
+}
+
+// Appends `edge` unless it is a self-loop or already in the graph.
+inline void addEdge(StateGraph* graph, StateEdge edge) {
+  if (edge.from == edge.to || hasEdge(*graph, edge)) return;
+  graph->push_back(std::move(edge));
+}
 
 }  // namespace attendant::control

@@ -14,4 +14,14 @@ struct CommandOutcome {
 // `program arguments` through the shell (arguments are shell words).
 CommandOutcome runCommand(const std::string& program, const std::string& arguments);
 
+struct SeparateOutcome {
+  int exit_code = -1;  // as in CommandOutcome
+  std::string out;     // stdout (a report, JSON)
+  std::string err;     // stderr (logs, error messages)
+};
+
+// The same with stdout and stderr kept apart (stderr through a temporary
+// file of its own, so tests running in parallel do not share it).
+SeparateOutcome runCommandSeparately(const std::string& program, const std::string& arguments);
+
 }  // namespace attendant::testing

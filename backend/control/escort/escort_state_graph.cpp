@@ -1,6 +1,5 @@
 #include "backend/control/escort/escort_state_graph.h"
 
-#include <algorithm>
 #include <deque>
 #include <set>
 #include <string>
@@ -27,10 +26,8 @@ std::string configurationKey(const EscortStateMachine& machine) {
   return key;
 }
 
-void addEdge(StateGraph* graph, const Transition& transition, const std::string& trigger) {
-  if (transition.from == transition.to) return;
-  StateEdge edge{escortStateName(transition.from), escortStateName(transition.to), trigger};
-  if (std::find(graph->begin(), graph->end(), edge) == graph->end()) graph->push_back(edge);
+StateEdge edgeOf(const Transition& transition, const std::string& trigger) {
+  return {escortStateName(transition.from), escortStateName(transition.to), trigger};
 }
 
 }  // namespace
@@ -52,14 +49,14 @@ StateGraph escortStateGraph() {
       EscortStateMachine next = current;
       const auto outcome = next.handleCommand(kind);
       if (!outcome.accepted || !outcome.transition) continue;
-      addEdge(&graph, *outcome.transition, msg::commandKindName(kind));
+      addEdge(&graph, edgeOf(*outcome.transition, msg::commandKindName(kind)));
       visit(next);
     }
     for (EscortEvent event : kEvents) {
       EscortStateMachine next = current;
       const auto transition = next.handleEvent(event);
       if (!transition) continue;
-      addEdge(&graph, *transition, escortEventName(event));
+      addEdge(&graph, edgeOf(*transition, escortEventName(event)));
       visit(next);
     }
   }

@@ -1,6 +1,5 @@
 #include "backend/control/following/follow_state_graph.h"
 
-#include <algorithm>
 #include <deque>
 #include <set>
 #include <string>
@@ -47,11 +46,9 @@ std::string key(const FollowStateMachine& machine) {
          searchPhaseName(machine.searchPhase());
 }
 
-void addEdge(StateGraph* graph, const FollowTransition& transition, std::string trigger) {
-  if (transition.from == transition.to) return;
-  StateEdge edge{msg::followStateName(transition.from), msg::followStateName(transition.to),
-                 std::move(trigger)};
-  if (std::find(graph->begin(), graph->end(), edge) == graph->end()) graph->push_back(edge);
+StateEdge edgeOf(const FollowTransition& transition, std::string trigger) {
+  return {msg::followStateName(transition.from), msg::followStateName(transition.to),
+          std::move(trigger)};
 }
 
 }  // namespace
@@ -73,12 +70,13 @@ StateGraph followStateGraph() {
         Node next{current.machine, t};
         const auto outcome = next.machine.handleCommand(kind, inputs);
         if (!outcome.accepted) continue;
-        if (outcome.transition) addEdge(&graph, *outcome.transition, msg::commandKindName(kind));
+        if (outcome.transition)
+          addEdge(&graph, edgeOf(*outcome.transition, msg::commandKindName(kind)));
         visit(std::move(next));
       }
       Node next{current.machine, t};
       if (const auto transition = next.machine.update(inputs)) {
-        addEdge(&graph, *transition, transition->reason);
+        addEdge(&graph, edgeOf(*transition, transition->reason));
       }
       visit(std::move(next));
     }

@@ -1,45 +1,20 @@
 // attendant-eval as a user runs it: exit codes, messages and JSON output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/backend/recognition/eval_lists.h"
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 namespace attendant::recognition {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using CliRun = testing::SeparateOutcome;
 
 CliRun runEval(const std::string& args) {
-  // One folder per test: ctest runs the tests of this file in parallel
-  // processes, and scratchDir() empties the folder it returns.
-  const std::string dir =
-      testing::scratchDir(std::string("EvalCliTest_run_") +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  const std::string err_path = dir + "/stderr.txt";
-  const std::string command = std::string(ATTENDANT_EVAL_BINARY) + " " + args + " 2>" + err_path;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::stringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
+  return testing::runCommandSeparately(ATTENDANT_EVAL_BINARY, args);
 }
 
 TEST(EvalCliTest, UsageErrorsExitWithTwo) {

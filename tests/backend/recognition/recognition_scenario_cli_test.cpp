@@ -4,14 +4,11 @@
 // the refusal of a scenario without the following robot.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 namespace attendant::testing {
@@ -21,31 +18,10 @@ std::string scenarioPath(const std::string& name) {
   return sourceDir() + "/sessions/scenarios/" + name;
 }
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout: the report
-  std::string err;  // stderr: logs and errors
-};
+using CliRun = testing::SeparateOutcome;
 
 CliRun runEval(const std::string& args) {
-  const std::string dir =
-      scratchDir(std::string("RecognitionScenario_") +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  const std::string err_path = dir + "/stderr.txt";
-  const std::string command = std::string(ATTENDANT_EVAL_BINARY) + " " + args + " 2>" + err_path;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::stringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
+  return testing::runCommandSeparately(ATTENDANT_EVAL_BINARY, args);
 }
 
 void printModality(const nlohmann::json& doc, const char* name) {

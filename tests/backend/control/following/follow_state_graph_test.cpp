@@ -10,7 +10,7 @@ namespace {
 
 bool has(const StateGraph& graph, const std::string& from, const std::string& to,
          const std::string& trigger) {
-  return std::find(graph.begin(), graph.end(), StateEdge{from, to, trigger}) != graph.end();
+  return hasEdge(graph, {from, to, trigger});
 }
 
 // Thesis figure 3-2 with the operator commands (follow_state_machine.h).
