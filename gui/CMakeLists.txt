@@ -14,8 +14,10 @@ add_library(attendant_gui_lib STATIC
   console_options.cpp
   console_recorder.cpp
   dress_patch_adapter.cpp
+  enrolled_users_controller.cpp
   enrollment_adapter.cpp
   escort_overlay_adapter.cpp
+  frame_work_meter.cpp
   image_adapter.cpp
   main_window.cpp
   membership_adapter.cpp
@@ -26,6 +28,7 @@ add_library(attendant_gui_lib STATIC
   scene_feeder.cpp
   screenshot_runner.cpp
   session_review.cpp
+  simulation_controller.cpp
   skeleton_adapter.cpp
   status_adapters.cpp
   ${console_resources})

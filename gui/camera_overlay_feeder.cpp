@@ -29,22 +29,48 @@ void CameraOverlayFeeder::useBehavior(const std::string& behavior) {
   base_from_optical_ = behavior == "escort" ? escort_mount_ : following_mount_;
 }
 
+void CameraOverlayFeeder::setLayer(widgets::CameraView& view, const widgets::OverlayLayer& layer,
+                                   Stamp stamp) {
+  view.setLayer(layer);
+  layer_stamps_[layer.name] = stamp;
+}
+
+void CameraOverlayFeeder::clearStale(widgets::CameraView& view, Stamp image) {
+  for (auto it = layer_stamps_.begin(); it != layer_stamps_.end();) {
+    if ((image - it->second).toSeconds() > kStaleAfterS) {
+      view.clearLayer(it->first);
+      it = layer_stamps_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void CameraOverlayFeeder::feed(const BridgeFrame& frame, int image_width, int image_height,
                                widgets::CameraView& view) {
   if (!frame.states.empty()) useBehavior(frame.states.back()->behavior);
   const CameraProjection camera = CameraProjection::kinectFor(image_width, image_height);
   const BaseProjection base(camera, base_from_optical_);
-  if (frame.wheelchair) view.setLayer(barModelLayer(*frame.wheelchair, bar_edges_, base));
+  if (frame.wheelchair) {
+    setLayer(view, barModelLayer(*frame.wheelchair, bar_edges_, base),
+             frame.wheelchair->header.stamp);
+  }
   if (frame.wheelchair_particles) {
-    view.setLayer(barParticleLayer(*frame.wheelchair_particles, bar_centre_, base));
+    setLayer(view, barParticleLayer(*frame.wheelchair_particles, bar_centre_, base),
+             frame.wheelchair_particles->header.stamp);
   }
   if (frame.face) face_ = frame.face;
   if (frame.face_particles) face_particles_ = frame.face_particles;
   if (frame.face || frame.face_particles) {
-    view.setLayer(faceFilterLayer(face_.get(), face_particles_.get(), base));
+    const Stamp newest = face_ ? face_->header.stamp : face_particles_->header.stamp;
+    setLayer(view, faceFilterLayer(face_.get(), face_particles_.get(), base), newest);
   }
-  if (frame.gesture) view.setLayer(gestureLayer(*frame.gesture, base));
-  if (frame.obstacle) view.setLayer(obstacleLayer(*frame.obstacle, base));
+  if (frame.gesture)
+    setLayer(view, gestureLayer(*frame.gesture, base), frame.gesture->header.stamp);
+  if (frame.obstacle) {
+    setLayer(view, obstacleLayer(*frame.obstacle, base), frame.obstacle->header.stamp);
+  }
+  if (frame.color) clearStale(view, frame.color->header.stamp);
   if (frame.skeletons) {
     view.setLayer(dressPatchLayer(*frame.skeletons, camera, QSize(image_width, image_height),
                                   dress_patch_size_));
@@ -54,6 +80,7 @@ void CameraOverlayFeeder::feed(const BridgeFrame& frame, int image_width, int im
 void CameraOverlayFeeder::clear(widgets::CameraView& view) {
   face_.reset();
   face_particles_.reset();
+  layer_stamps_.clear();
   for (const QString& name : view.layerNames()) view.clearLayer(name);
 }
 

@@ -2,10 +2,14 @@
 // particles, face filter, gesture, obstacle) and the dress-colour patches
 // from the bridge's frames. The face estimate and its particles arrive on two
 // topics at different rates, so the latest of each is kept and the layer is
-// redrawn when either arrives.
+// redrawn when either arrives. A layer whose data is older than the image
+// by more than kStaleAfterS is cleared: the escort runs its filters only
+// where they apply (no face or gesture while the robot is away from the
+// chair), and an old estimate drawn on a new image would be a lie.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +43,10 @@ class CameraOverlayFeeder {
 
  private:
   void useBehavior(const std::string& behavior);
+  void setLayer(widgets::CameraView& view, const widgets::OverlayLayer& layer, Stamp stamp);
+  void clearStale(widgets::CameraView& view, Stamp image);
+
+  static constexpr double kStaleAfterS = 0.5;
 
   Eigen::Isometry3d escort_mount_;     // the humanoid's head camera
   Eigen::Isometry3d following_mount_;  // the base's chest camera
@@ -48,6 +56,7 @@ class CameraOverlayFeeder {
   int dress_patch_size_ = 5;             // px
   std::shared_ptr<const msg::FaceEstimate> face_;
   std::shared_ptr<const msg::ParticleSet> face_particles_;
+  std::map<QString, Stamp> layer_stamps_;  // the newest data each layer shows
 };
 
 }  // namespace attendant::gui

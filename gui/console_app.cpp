@@ -13,10 +13,12 @@
 #include "gui/console_controller.h"
 #include "gui/console_options.h"
 #include "gui/console_recorder.h"
+#include "gui/enrolled_users_controller.h"
 #include "gui/main_window.h"
 #include "gui/remote_connection.h"
 #include "gui/screenshot_runner.h"
 #include "gui/session_review.h"
+#include "gui/simulation_controller.h"
 #include "widgets/scene3d_view.h"
 #include "widgets/timeline_widget.h"
 
@@ -94,6 +96,13 @@ int runConsole(int argc, char** argv) {
   controller.setRealtimeRate(review || remote ? 0.0 : options.rate);
   controller.setRemote(remote);
   ConsoleRecorder recorder(*backend, window, options.scenario);
+  SimulationController simulation(*backend, controller, window);
+  simulation.setScenarioDirectory(QString::fromStdString(defaultScenarioDirectory()));
+  simulation.setMode(remote   ? SimulationController::Mode::kRemote
+                     : review ? SimulationController::Mode::kReview
+                              : SimulationController::Mode::kSimulator);
+  simulation.setRecorder(&recorder);
+  EnrolledUsersController users(*backend, controller, window);
   std::unique_ptr<QSettings> settings;
   const bool screenshot = !options.screenshot_path.empty();
   if (!screenshot) {

@@ -25,6 +25,7 @@
 #include "widgets/camera_view.h"
 #include "widgets/command_pad.h"
 #include "widgets/diagnostics_bar.h"
+#include "widgets/enrolled_users_panel.h"
 #include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
@@ -73,8 +74,20 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
           [this] { emergencyStop(); });
   widgets::EnrollmentPanel* enrollment = window_.enrollmentPanel();
   connect(enrollment, &widgets::EnrollmentPanel::startRequested, this, [this](const QString& name) {
-    sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_START)), name);
+    // The person clicked in the camera view, else the backend takes the one
+    // nearest the camera's axis (live_enrollment.h).
+    const quint32 body = window_.enrollmentPanel()->pickedBody();
+    const QString argument = body != 0 ? name + QStringLiteral("|body=%1").arg(body) : name;
+    sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_START)), argument);
   });
+  connect(window_.cameraView(), &widgets::CameraView::imageClicked, this,
+          [this](const QPointF& pixel) {
+            if (!skeletons_) return;
+            const auto camera = CameraProjection::kinectFor(image_width_, image_height_);
+            if (const auto body = bodyAt(*skeletons_, camera, pixel)) {
+              window_.enrollmentPanel()->setPickedBody(*body);
+            }
+          });
   connect(enrollment, &widgets::EnrollmentPanel::cancelRequested, this, [this] {
     sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_CANCEL)));
   });
@@ -135,6 +148,7 @@ void ConsoleController::onLinkEvent(const msg::Event& event) {
   window_.setConnectionBanner(lost ? tr("DISCONNECTED: %1").arg(qs(event.detail)) : QString());
   window_.commandPad()->setConnected(!lost);
   window_.enrollmentPanel()->setConnected(!lost);
+  window_.enrolledUsersPanel()->setConnected(!lost);
 }
 
 std::uint64_t ConsoleController::emergencyStop() {
@@ -144,6 +158,7 @@ std::uint64_t ConsoleController::emergencyStop() {
 void ConsoleController::refresh() {
   QElapsedTimer work;
   work.start();
+  frame_work_.beginFrame();
   const BridgeFrame frame = bridge_.take();
 
   if (frame.color) {
@@ -168,6 +183,7 @@ void ConsoleController::refresh() {
     }
   }
   if (frame.skeletons) {
+    skeletons_ = frame.skeletons;
     const auto camera = CameraProjection::kinectFor(image_width_, image_height_);
     const auto decisions = fusion_ ? decisionsByBody(*fusion_) : std::map<std::uint32_t, bool>();
     for (const auto& layer : skeletonLayers(*frame.skeletons, camera, decisions)) {
@@ -182,6 +198,9 @@ void ConsoleController::refresh() {
   for (const auto& gait : frame.gait) window_.gaitView()->addSample(gaitSample(*gait));
   for (const auto& status : frame.enrollment) {
     window_.enrollmentPanel()->setProgress(enrollmentProgress(*status));
+    if (status->state == msg::EnrollmentStatus::State::kDone && status->user_id != 0) {
+      emit enrollmentStored();
+    }
   }
   for (const auto& event : frame.events) {
     if (event->kind == "state") backend_reports_states_ = true;
@@ -205,9 +224,10 @@ void ConsoleController::refresh() {
   }
   QString source = source_title_;
   if (paused_) source += tr(" (paused)");
-  window_.diagnosticsBar()->setSummary(
-      diagnosticsSummary(diagnostics_.get(), source, backend_.now().toSeconds(), last_refresh_ms_));
+  window_.diagnosticsBar()->setSummary(diagnosticsSummary(
+      diagnostics_.get(), source, backend_.now().toSeconds(), frame_work_.summary()));
   last_refresh_ms_ = static_cast<double>(work.nsecsElapsed()) * 1e-6;
+  frame_work_.endFrame();
 }
 
 void ConsoleController::handleStates(const BridgeFrame& frame) {
@@ -246,12 +266,45 @@ void ConsoleController::forgetBehaviorState() {
   overlays_->clear(*window_.cameraView());
 }
 
+void ConsoleController::discardPending() { static_cast<void>(bridge_.take()); }
+
+void ConsoleController::backendRestarted(const QString& source_title) {
+  source_title_ = source_title;
+  window_.setSourceTitle(source_title_);
+  const std::string behavior = backend_.sourceInfo().behavior;
+  const Config config = backend_.config();
+  overlays_->clear(*window_.cameraView());
+  overlays_ = std::make_unique<CameraOverlayFeeder>(config, behavior);
+  SceneFeeder::clear(*window_.sceneView());
+  scene_ = std::make_unique<SceneFeeder>(config, behavior);
+  pending_commands_.clear();
+  shown_speech_.clear();
+  diagnostics_.reset();
+  fusion_.reset();
+  behavior_.clear();
+  state_.clear();
+  backend_reports_states_ = false;
+  const QString machine = qs(behavior);
+  window_.behaviorView()->clear();
+  window_.behaviorView()->setMachine(machine, behaviorStates(machine), behaviorEdges(machine));
+  window_.showViewsFor(machine);
+  window_.attitudeView()->clear();
+  window_.gaitView()->clear();
+  window_.recognitionView()->setPeople({}, fuzzy_sets_ ? fuzzy_sets_->acceptThreshold() : 0.75);
+  window_.commandPad()->setAllowed({}, tr("restarting"));
+  window_.eventLog()->append(
+      {backend_.now().toSeconds(), "simulation", kIssuer,
+       tr("restarted %1 with seed %2").arg(source_title_).arg(backend_.seed())});
+}
+
 void ConsoleController::handleReplies(const BridgeFrame& frame) {
   for (const auto& reply : frame.replies) {
     const auto it = pending_commands_.find(reply->command_id);
     if (it == pending_commands_.end()) continue;  // a gesture's or a scenario's command
-    showResult(it.value(), reply->accepted, qs(reply->reason));
+    const QString kind = it.value();
     pending_commands_.erase(it);
+    showResult(kind, reply->accepted, qs(reply->reason));
+    emit commandAnswered(kind, reply->accepted, qs(reply->reason));
   }
 }
 

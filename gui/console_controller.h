@@ -16,6 +16,7 @@
 
 #include "backend/recognition/fusion/fuzzy_fusion.h"
 #include "gui/backend_bridge.h"
+#include "gui/frame_work_meter.h"
 
 namespace attendant {
 class Backend;
@@ -40,6 +41,8 @@ class ConsoleController : public QObject {
   // The backend runs in real time at this factor (Pause stops it, Resume
   // restarts it); 0, the default, means the owner steps it and Pause is off.
   void setRealtimeRate(double factor);
+  double realtimeRate() const { return realtime_rate_; }
+  bool paused() const { return paused_; }
   // Starts the refresh timer (period in ms).
   void startRefresh(int period_ms = 33);
   // Drains the bridge and updates every view once; the timer calls it, and
@@ -67,8 +70,21 @@ class ConsoleController : public QObject {
   // transition from the state before the jump; the camera overlays are
   // emptied until the messages at the new time arrive.
   void forgetBehaviorState();
-  // GUI-thread work of the last refresh, ms.
+  // Around Backend::restart: before it, drops what the old run left in the
+  // bridge; after it, starts every view afresh on the new run (its
+  // behaviour may be the other one) and logs the restart.
+  void discardPending();
+  void backendRestarted(const QString& source_title);
+  // GUI-thread work of the last refresh alone, ms.
   double lastRefreshMs() const { return last_refresh_ms_; }
+  // GUI-thread work per frame: each refresh with the repaints it causes.
+  const FrameWorkMeter& frameWork() const { return frame_work_; }
+
+ signals:
+  // The backend's reply to a command this console sent ("ENROLL_DELETE", ...).
+  void commandAnswered(const QString& kind, bool accepted, const QString& reason);
+  // An enrollment ended with the user stored (the store's user list changed).
+  void enrollmentStored();
 
  private:
   void onParameterEdited(const QString& key, const QString& value_text);
@@ -93,12 +109,14 @@ class ConsoleController : public QObject {
   // when it cannot be loaded (the panel then stays empty).
   std::unique_ptr<recognition::FuzzyFusion> fuzzy_sets_;
   QTimer timer_;
+  FrameWorkMeter frame_work_;
   QElapsedTimer since_sync_;
   QMap<std::uint64_t, QString> pending_commands_;  // id -> kind name
   // Speech already shown, by stamp (ns): a seek publishes the latest again.
   QSet<qint64> shown_speech_;
   std::shared_ptr<const msg::Diagnostics> diagnostics_;
   std::shared_ptr<const msg::FusionResult> fusion_;  // the latest decision per body
+  std::shared_ptr<const msg::Skeletons> skeletons_;  // the latest, to pick a person by a click
   QString behavior_;
   QString state_;
   double last_refresh_ms_ = 0.0;

@@ -13,6 +13,10 @@ std::string defaultScenarioPath() {
   return (std::filesystem::path(ATTENDANT_SOURCE_DIR) / relative).string();
 }
 
+std::string defaultScenarioDirectory() {
+  return std::filesystem::path(defaultScenarioPath()).parent_path().string();
+}
+
 std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* options) {
   CLI::App app{"attendant: the operator console with an embedded backend"};
   auto* scenario =

@@ -36,5 +36,7 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
 // The scenario used when none is given: found from the working directory or
 // the source tree the binary was built from.
 std::string defaultScenarioPath();
+// The folder of the scenario files (sessions/scenarios), found the same way.
+std::string defaultScenarioDirectory();
 
 }  // namespace attendant::gui

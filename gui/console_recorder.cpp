@@ -68,8 +68,11 @@ Status ConsoleRecorder::start(const QString& path, bool lossless) {
   options->lossless = lossless;
   session::SessionDescription description;
   description.config_yaml = config.toYaml();
-  description.scenario_path = scenario_path_;
-  if (!scenario_path_.empty()) description.scenario_yaml = readWholeFile(scenario_path_);
+  // Simulation > Restart may have changed the scenario since start-up.
+  const std::string scenario =
+      backend_.scenarioPath().empty() ? scenario_path_ : backend_.scenarioPath();
+  description.scenario_path = scenario;
+  if (!scenario.empty()) description.scenario_yaml = readWholeFile(scenario);
   description.seed = backend_.seed();
   const SourceInfo info = backend_.sourceInfo();
   description.source = info.kind + ": " + info.description;

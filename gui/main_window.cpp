@@ -6,10 +6,12 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include "gui/command_catalog.h"
@@ -18,6 +20,7 @@
 #include "widgets/camera_view.h"
 #include "widgets/command_pad.h"
 #include "widgets/diagnostics_bar.h"
+#include "widgets/enrolled_users_panel.h"
 #include "widgets/enrollment_panel.h"
 #include "widgets/event_log_view.h"
 #include "widgets/gait_view.h"
@@ -25,6 +28,7 @@
 #include "widgets/parameter_panel.h"
 #include "widgets/recognition_view.h"
 #include "widgets/scene3d_view.h"
+#include "widgets/simulation_controls.h"
 #include "widgets/timeline_widget.h"
 
 namespace attendant::gui {
@@ -32,7 +36,7 @@ namespace {
 
 constexpr char kGeometryKey[] = "layout/geometry";
 constexpr char kStateKey[] = "layout/state";
-constexpr int kLayoutVersion = 3;  // bump when docks are added or renamed
+constexpr int kLayoutVersion = 4;  // bump when docks are added or renamed
 
 }  // namespace
 
@@ -51,7 +55,9 @@ MainWindow::MainWindow(QWidget* parent)
       membership_(new widgets::MembershipPanel(this)),
       gait_(new widgets::GaitView(this)),
       enrollment_(new widgets::EnrollmentPanel(this)),
-      timeline_(new widgets::TimelineWidget(this)) {
+      users_(new widgets::EnrolledUsersPanel(this)),
+      timeline_(new widgets::TimelineWidget(this)),
+      simulation_(new widgets::SimulationControls(this)) {
   setObjectName("attendantMainWindow");
   setWindowTitle(tr("Attendant console"));
   setDockNestingEnabled(true);
@@ -88,8 +94,14 @@ MainWindow::MainWindow(QWidget* parent)
   recognition_pane->setStretchFactor(1, 1);
   QDockWidget* recognition =
       addDock("recognitionDock", tr("Recognition"), recognition_pane, Qt::RightDockWidgetArea);
+  // Enrolling a person above the users already enrolled.
+  auto* enrollment_pane = new QSplitter(Qt::Vertical, this);
+  enrollment_pane->addWidget(enrollment_);
+  enrollment_pane->addWidget(users_);
+  enrollment_pane->setStretchFactor(0, 3);
+  enrollment_pane->setStretchFactor(1, 2);
   QDockWidget* enrollment =
-      addDock("enrollmentDock", tr("Enrollment"), enrollment_, Qt::RightDockWidgetArea);
+      addDock("enrollmentDock", tr("Enrollment"), enrollment_pane, Qt::RightDockWidgetArea);
   QDockWidget* commands = addDock("commandDock", tr("Commands"), pad_, Qt::RightDockWidgetArea);
   QDockWidget* attitude =
       addDock("attitudeDock", tr("Attitude monitor"), attitude_, Qt::BottomDockWidgetArea);
@@ -117,6 +129,11 @@ MainWindow::MainWindow(QWidget* parent)
   timeline_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, timeline_dock_, Qt::Vertical);
   timeline_dock_->hide();
+
+  auto* simulation_bar = addToolBar(tr("Simulation"));
+  simulation_bar->setObjectName("simulationToolBar");
+  simulation_bar->setMovable(false);
+  simulation_bar->addWidget(simulation_);
 
   statusBar()->addPermanentWidget(diagnostics_, 1);
   buildMenus();
@@ -169,6 +186,17 @@ void MainWindow::buildMenus() {
   pause_->setCheckable(true);
   pause_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
   connect(pause_, &QAction::toggled, this, &MainWindow::pauseToggled);
+  // The tool bar's Pause button is the same switch as the menu's.
+  connect(pause_, &QAction::toggled, simulation_, &widgets::SimulationControls::setPaused);
+  connect(simulation_, &widgets::SimulationControls::pauseToggled, pause_, &QAction::setChecked);
+  step_ = simulation->addAction(tr("&Step"));
+  step_->setObjectName("stepAction");
+  step_->setShortcut(QKeySequence(Qt::Key_F6));
+  connect(step_, &QAction::triggered, simulation_, &widgets::SimulationControls::stepRequested);
+  restart_ = simulation->addAction(tr("&Restart"));
+  restart_->setObjectName("restartAction");
+  restart_->setShortcut(QKeySequence(Qt::Key_F5));
+  connect(restart_, &QAction::triggered, simulation_->restartButton(), &QPushButton::click);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_) view->addAction(dock->toggleViewAction());

@@ -17,6 +17,7 @@ class BehaviorView;
 class CameraView;
 class CommandPad;
 class DiagnosticsBar;
+class EnrolledUsersPanel;
 class EnrollmentPanel;
 class EventLogView;
 class GaitView;
@@ -24,6 +25,7 @@ class MembershipPanel;
 class ParameterPanel;
 class RecognitionView;
 class Scene3dView;
+class SimulationControls;
 class TimelineWidget;
 }  // namespace attendant::widgets
 
@@ -63,8 +65,15 @@ class MainWindow : public QMainWindow {
   widgets::MembershipPanel* membershipPanel() const { return membership_; }
   widgets::GaitView* gaitView() const { return gait_; }
   widgets::EnrollmentPanel* enrollmentPanel() const { return enrollment_; }
+  // Under the enrollment panel, in the same dock.
+  widgets::EnrolledUsersPanel* enrolledUsersPanel() const { return users_; }
   widgets::Scene3dView* sceneView() const { return scene_; }
   QAction* pauseAction() const { return pause_; }
+  // Simulation > Step and Restart, and the same in the simulation tool bar
+  // (scenario, seed, pause state), which follows pauseAction().
+  QAction* stepAction() const { return step_; }
+  QAction* restartAction() const { return restart_; }
+  widgets::SimulationControls* simulationControls() const { return simulation_; }
   // File > Record session (checkable; ConsoleRecorder acts on it).
   QAction* recordAction() const { return record_; }
   // The review timeline: a dock shown only while a session is reviewed.
@@ -98,10 +107,14 @@ class MainWindow : public QMainWindow {
   widgets::MembershipPanel* membership_;
   widgets::GaitView* gait_;
   widgets::EnrollmentPanel* enrollment_;
+  widgets::EnrolledUsersPanel* users_;
   widgets::Scene3dView* scene_ = nullptr;
   widgets::TimelineWidget* timeline_;
+  widgets::SimulationControls* simulation_;
   QDockWidget* timeline_dock_ = nullptr;  // not in docks_: hidden for live runs
   QAction* pause_ = nullptr;
+  QAction* step_ = nullptr;
+  QAction* restart_ = nullptr;
   QAction* record_ = nullptr;
   bool review_ = false;
   QString shown_behavior_;  // the last one shown, for Reset layout

@@ -38,4 +38,15 @@ void SceneFeeder::feed(const BridgeFrame& frame, widgets::Scene3dView& view) {
   }
 }
 
+void SceneFeeder::clear(widgets::Scene3dView& view) {
+  view.setCloud({});
+  view.setLaser({});
+  view.setPeople({});
+  view.setWheelchair(std::nullopt);
+  view.setParticles("wheelchair_bar", {});
+  view.setParticles("face", {});
+  view.setFootsteps({});
+  view.setGoal(std::nullopt);
+}
+
 }  // namespace attendant::gui

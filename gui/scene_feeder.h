@@ -26,6 +26,9 @@ class SceneFeeder {
   SceneFeeder(const Config& config, const std::string& behavior);
 
   void feed(const BridgeFrame& frame, widgets::Scene3dView& view);
+  // Empties what the feeder drew (a restarted simulation starts afresh; the
+  // other behaviour may draw none of it).
+  static void clear(widgets::Scene3dView& view);
 
  private:
   void useBehavior(const std::string& behavior);

@@ -2,6 +2,7 @@
 
 #include <QColor>
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace attendant::gui {
@@ -79,6 +80,25 @@ QVector<widgets::OverlayLayer> skeletonLayers(const msg::Skeletons& skeletons,
     }
   }
   return {bones, ids};
+}
+
+std::optional<std::uint32_t> bodyAt(const msg::Skeletons& skeletons, const CameraProjection& camera,
+                                    const QPointF& pixel, double max_distance_px) {
+  std::optional<std::uint32_t> best;
+  double best_distance = max_distance_px;
+  for (const auto& body : skeletons.bodies) {
+    for (int j = 0; j < msg::kJointCount; ++j) {
+      if (body.states[j] == msg::JointState::kNotTracked) continue;
+      const auto at = camera.project(body.joints[j]);
+      if (!at) continue;
+      const double distance = std::hypot(at->x() - pixel.x(), at->y() - pixel.y());
+      if (distance <= best_distance) {
+        best = body.body_id;
+        best_distance = distance;
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace attendant::gui

@@ -4,6 +4,7 @@
 
 #include <QVector>
 #include <map>
+#include <optional>
 
 #include "backend/msgs/sensor_msgs.h"
 #include "gui/camera_projection.h"
@@ -20,6 +21,11 @@ QColor bodyColor(std::uint32_t body_id);
 // inferred joints are drawn thinner. With recognition decisions (body id ->
 // accepted as the user) the user is drawn orange-red and others dark grey, as
 // in the thesis; bodies without a decision keep their id colour.
+// The body whose tracked joint is nearest `pixel` (the operator's click),
+// if one is within `max_distance_px`.
+std::optional<std::uint32_t> bodyAt(const msg::Skeletons& skeletons, const CameraProjection& camera,
+                                    const QPointF& pixel, double max_distance_px = 40.0);
+
 QVector<widgets::OverlayLayer> skeletonLayers(const msg::Skeletons& skeletons,
                                               const CameraProjection& camera,
                                               const std::map<std::uint32_t, bool>& decisions = {});

@@ -64,11 +64,14 @@ widgets::GaitSample gaitSample(const msg::GaitState& g) {
 }
 
 widgets::DiagnosticsSummary diagnosticsSummary(const msg::Diagnostics* d, const QString& source,
-                                               double sim_time_s, double gui_frame_ms) {
+                                               double sim_time_s,
+                                               const LatencyStats::Summary& gui_frames) {
   widgets::DiagnosticsSummary summary;
   summary.source = source;
   summary.sim_time_s = sim_time_s;
-  summary.gui_frame_ms = gui_frame_ms;
+  summary.gui_frame_p50_ms = gui_frames.p50_ms;
+  summary.gui_frame_p99_ms = gui_frames.p99_ms;
+  summary.gui_frames = gui_frames.count;
   if (d == nullptr) return summary;
   summary.step_rate_hz = d->step_rate_hz;
   summary.real_time_factor = d->real_time_factor;

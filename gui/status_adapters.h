@@ -6,6 +6,7 @@
 
 #include "backend/msgs/escort_msgs.h"
 #include "backend/msgs/operation_msgs.h"
+#include "backend/runtime/latency_stats.h"
 #include "widgets/attitude_monitor_view.h"
 #include "widgets/diagnostics_bar.h"
 #include "widgets/event_entry.h"
@@ -21,6 +22,6 @@ widgets::GaitSample gaitSample(const msg::GaitState& gait);
 // `diagnostics` may be null before the first /diagnostics message.
 widgets::DiagnosticsSummary diagnosticsSummary(const msg::Diagnostics* diagnostics,
                                                const QString& source, double sim_time_s,
-                                               double gui_frame_ms);
+                                               const LatencyStats::Summary& gui_frames);
 
 }  // namespace attendant::gui

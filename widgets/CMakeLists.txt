@@ -12,6 +12,7 @@ add_library(attendant_widgets STATIC
   command_pad.cpp
   depth_colormap.cpp
   diagnostics_bar.cpp
+  enrolled_users_panel.cpp
   enrollment_panel.cpp
   event_filter_proxy.cpp
   event_log_model.cpp
@@ -22,6 +23,7 @@ add_library(attendant_widgets STATIC
   parameter_validation.cpp
   recognition_view.cpp
   scene3d_view.cpp
+  simulation_controls.cpp
   state_diagram.cpp
   time_series_plot.cpp
   timeline_widget.cpp)

@@ -55,6 +55,16 @@ void BehaviorView::setMachine(const QString& behavior, const QStringList& states
   diagram_->setMachine(states, edges);
 }
 
+void BehaviorView::clear() {
+  current_.clear();
+  last_speech_.clear();
+  diagram_->setCurrent(QString());
+  diagram_->setLastTransition(QString(), QString());
+  transitions_->clear();
+  speech_->clear();
+  headline_->setText(tr("no behaviour state yet"));
+}
+
 void BehaviorView::setCurrentState(const QString& behavior, const QString& state,
                                    const QString& reason, double since_s) {
   behavior_ = behavior;

@@ -29,6 +29,9 @@ class BehaviorView : public QWidget {
                        double since_s);
   void addTransition(double time_s, const QString& from, const QString& to, const QString& reason);
   void addSpeech(double time_s, const QString& text);
+  // Forgets the state, the transitions and the speech (a restarted run); the
+  // machine stays.
+  void clear();
 
   QString behavior() const { return behavior_; }
   QString currentState() const { return current_; }

@@ -44,7 +44,13 @@ void DiagnosticsBar::setSummary(const DiagnosticsSummary& s) {
   for (const TopicDropRow& row : s.drops) total += row.dropped;
   drops_->setText(tr("drops %1").arg(total));
   drops_->setStyleSheet(total > 0 ? "color: #ffc450;" : QString());
-  gui_->setText(tr("GUI %1 ms/frame").arg(s.gui_frame_ms, 0, 'f', 1));
+  gui_->setText(tr("GUI p50 %1 ms, p99 %2 ms/frame")
+                    .arg(s.gui_frame_p50_ms, 0, 'f', 1)
+                    .arg(s.gui_frame_p99_ms, 0, 'f', 1));
+  gui_->setToolTip(tr("GUI-thread work per console frame, measured: the refresh (messages to "
+                      "views), the repaints and the 3D render it causes; over the last %1 "
+                      "frames")
+                       .arg(s.gui_frames));
 
   QString tip =
       "<table><tr><th align=left>stage</th><th>p50 ms</th><th>p99 ms</th>"

@@ -34,7 +34,11 @@ struct DiagnosticsSummary {
   double end_to_end_p99_ms = 0.0;
   QVector<StageLatencyRow> stages;
   QVector<TopicDropRow> drops;
-  double gui_frame_ms = 0.0;  // GUI-thread work per refresh, ms
+  // GUI-thread work per console frame (refresh, repaints, 3D render), ms,
+  // over the last `gui_frames` frames; no frames yet: zeros.
+  double gui_frame_p50_ms = 0.0;
+  double gui_frame_p99_ms = 0.0;
+  std::uint64_t gui_frames = 0;
 };
 
 // GUI thread only.

@@ -40,6 +40,8 @@ QString enrollmentStateName(State state) {
 EnrollmentPanel::EnrollmentPanel(QWidget* parent)
     : QWidget(parent),
       name_(new QLineEdit(this)),
+      picked_(new QLabel(this)),
+      unpick_(new QPushButton(tr("Clear"), this)),
       consent_(new QCheckBox(tr("The person agrees to be enrolled"), this)),
       start_(new QPushButton(tr("Start"), this)),
       cancel_(new QPushButton(tr("Cancel"), this)),
@@ -53,12 +55,21 @@ EnrollmentPanel::EnrollmentPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
 
-  auto* enroll = new QGroupBox(tr("Enroll the person in front of the camera"), this);
+  auto* enroll = new QGroupBox(tr("Enroll a person"), this);
   auto* form = new QFormLayout(enroll);
   name_->setObjectName("enrollName");
   name_->setPlaceholderText(tr("name"));
   name_->setMaxLength(64);  // the backend's limit
   form->addRow(tr("Name"), name_);
+  auto* who = new QHBoxLayout();
+  picked_->setObjectName("enrollPicked");
+  unpick_->setObjectName("enrollUnpick");
+  unpick_->setToolTip(tr("Enroll the person nearest the camera's axis instead"));
+  who->addWidget(picked_, 1);
+  who->addWidget(unpick_);
+  form->addRow(tr("Person"), who);
+  connect(unpick_, &QPushButton::clicked, this, [this] { setPickedBody(0); });
+  setPickedBody(0);
   consent_->setObjectName("enrollConsent");
   consent_->setToolTip(
       tr("Their face images, body measurements and dress colours are stored for recognition.\n"
@@ -193,6 +204,17 @@ void EnrollmentPanel::refreshButtons() {
   // Training runs to its end in the backend; only the capture can be dropped.
   cancel_->setEnabled(connected_ && progress_.state == State::kCapturing);
   delete_->setEnabled(connected_ && !delete_id_->text().trimmed().isEmpty());
+}
+
+void EnrollmentPanel::setPickedBody(quint32 body_id) {
+  picked_body_ = body_id;
+  picked_->setText(pickedText());
+  unpick_->setEnabled(body_id != 0);
+}
+
+QString EnrollmentPanel::pickedText() const {
+  return picked_body_ != 0 ? tr("body %1 (clicked in the camera view)").arg(picked_body_)
+                           : tr("nearest the camera's axis (click a person to choose)");
 }
 
 void EnrollmentPanel::onStart() {

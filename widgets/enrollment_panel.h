@@ -1,4 +1,5 @@
-// Enrolling a person from the console: a name, the person's consent, Start
+// Enrolling a person from the console: who (the person clicked in the camera
+// view, else the one nearest the camera's axis), a name, their consent, Start
 // and Cancel, the capture's progress with live quality feedback (samples so
 // far, the last rejection), the validation result when training is done,
 // and deleting an enrolled user by id after a confirmation. Plain data in
@@ -49,6 +50,11 @@ class EnrollmentPanel : public QWidget {
   void showReply(const QString& request, bool accepted, const QString& reason);
   // Disconnected: no request can be sent.
   void setConnected(bool connected);
+  // The person clicked in the camera view (their skeleton's body id), or
+  // 0: the person nearest the camera's axis. Start enrolls that person.
+  void setPickedBody(quint32 body_id);
+  quint32 pickedBody() const { return picked_body_; }
+  QString pickedText() const;
   // Replaces the delete confirmation dialog (tests); returns whether to delete.
   void setDeleteConfirmation(std::function<bool(const QString& question)> confirm) {
     confirm_delete_ = std::move(confirm);
@@ -78,6 +84,9 @@ class EnrollmentPanel : public QWidget {
   void refreshButtons();
 
   QLineEdit* name_;
+  QLabel* picked_;
+  QPushButton* unpick_;
+  quint32 picked_body_ = 0;
   QCheckBox* consent_;
   QPushButton* start_;
   QPushButton* cancel_;

@@ -72,4 +72,10 @@ void GaitView::addSample(const GaitSample& s) {
                         .arg(s.push_offset_x * 100.0, 0, 'f', 1));
 }
 
+void GaitView::clear() {
+  zmp_->clear();
+  force_->clear();
+  summary_->setText(tr("no gait state yet"));
+}
+
 }  // namespace attendant::widgets

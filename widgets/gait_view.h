@@ -32,6 +32,8 @@ class GaitView : public QWidget {
   explicit GaitView(QWidget* parent = nullptr);
 
   void addSample(const GaitSample& sample);
+  // Forgets every sample (a restarted simulation starts again at t = 0).
+  void clear();
   TimeSeriesPlot* zmpPlot() const { return zmp_; }
   TimeSeriesPlot* forcePlot() const { return force_; }
 

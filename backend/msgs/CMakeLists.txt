@@ -8,6 +8,7 @@ set(proto_files
     attendant/escort.proto
     attendant/envelope.proto
     attendant/following.proto
+    attendant/manipulation.proto
     attendant/operation.proto
     attendant/perception.proto
     attendant/sensors.proto
@@ -71,6 +72,7 @@ attendant_module(attendant_msgs
     escort_convert.cpp
     following_convert.cpp
     enrollment_convert.cpp
+    manipulation_convert.cpp
     topics.cpp
   DEPENDS
     attendant_core attendant_msgs_proto)

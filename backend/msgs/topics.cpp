@@ -6,6 +6,8 @@
 #include "backend/msgs/enrollment_convert.h"
 #include "backend/msgs/escort_convert.h"
 #include "backend/msgs/following_convert.h"
+#include "backend/msgs/manipulation_convert.h"
+#include "backend/msgs/manipulation_topics.h"
 
 namespace attendant {
 namespace {
@@ -69,6 +71,10 @@ std::vector<TopicInfo> buildRegistry() {
       describe(topics::kRecognitionFusion, 30.0, R::kOutput),
       describe(topics::kFollowState, 0.0, R::kOutput),
       describe(topics::kEnrollmentStatus, 0.0, R::kOutput),
+      describe(topics::kObjects, 10.0, R::kOutput),
+      describe(topics::kArmCommand, 0.0, R::kActuation),
+      // The arms' sensors: needed to re-run the behaviour on a recording.
+      describe(topics::kArmState, 10.0, R::kSensor),
   };
 }
 

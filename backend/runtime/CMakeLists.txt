@@ -15,6 +15,7 @@ attendant_module(attendant_runtime
     pipeline.cpp
     command_audit_stage.cpp
     backend.cpp
+    enrolled_users.cpp
   DEPENDS
     attendant_runtime_base attendant_sim attendant_perception_attitude attendant_perception_escort
     attendant_control_gait

@@ -9,6 +9,7 @@
 #include "backend/perception/people/stage/people_tracking_stage.h"
 #include "backend/recognition/stage/recognition_stage.h"
 #include "backend/runtime/command_audit_stage.h"
+#include "backend/runtime/enrolled_users.h"
 #include "backend/sim/enrollment_capture.h"
 #include "backend/sim/scenario_loader.h"
 #include "backend/sim/simulator.h"
@@ -86,8 +87,10 @@ Result<std::unique_ptr<Backend>> Backend::create(BackendOptions options) {
       sim::Simulator::fromScenarioFile(options.scenario_path, options.seed, options.config);
   if (!simulator.isOk()) return simulator.status();
   const std::uint64_t seed = simulator.value()->seed();
-  return createWithSource(std::move(simulator.value()), std::move(options.config), seed,
-                          std::move(options.extra_stages));
+  auto backend = createWithSource(std::move(simulator.value()), std::move(options.config), seed,
+                                  std::move(options.extra_stages));
+  if (backend.isOk()) backend.value()->scenario_path_ = options.scenario_path;
+  return backend;
 }
 
 Result<std::unique_ptr<Backend>> Backend::createWithSource(
@@ -103,28 +106,81 @@ Result<std::unique_ptr<Backend>> Backend::createWithSource(
 Status Backend::wire(std::unique_ptr<Source> source, Config config, std::uint64_t seed,
                      std::vector<std::unique_ptr<Stage>> extra_stages) {
   bus_ = std::make_unique<Bus>();
-  commands_ = std::make_unique<CommandQueue>();
-  source_ = std::move(source);
   config_ = std::move(config);
   seed_ = seed;
-  pipeline_ = std::make_unique<Pipeline>(*bus_, *source_, *commands_);
+  has_extra_stages_ = !extra_stages.empty();
+  auto run = buildRun(std::move(source), config_, seed_, std::move(extra_stages));
+  if (!run.isOk()) return run.status();
+  commands_ = std::move(run.value().commands);
+  source_ = std::move(run.value().source);
+  pipeline_ = std::move(run.value().pipeline);
+  return Status::ok();
+}
+
+Result<Backend::Run> Backend::buildRun(std::unique_ptr<Source> source, const Config& config,
+                                       std::uint64_t seed,
+                                       std::vector<std::unique_ptr<Stage>> extra_stages) {
+  Run run;
+  run.commands = std::make_unique<CommandQueue>();
+  run.source = std::move(source);
+  run.pipeline = std::make_unique<Pipeline>(*bus_, *run.source, *run.commands);
+  Pipeline& pipeline = *run.pipeline;
+  const std::string behavior = run.source->info().behavior;
   // Stage order is the deterministic execution order: perception, then
   // behaviour, then bookkeeping. Later modules insert their stages here.
-  if (source_->info().behavior == "escort") {
-    pipeline_->addStage(std::make_unique<perception::AttitudeStage>());
-    pipeline_->addStage(std::make_unique<perception::EscortPerceptionStage>());
-    pipeline_->addStage(std::make_unique<control::EscortStage>());
-    pipeline_->addStage(std::make_unique<control::GaitStage>());
+  if (behavior == "escort") {
+    pipeline.addStage(std::make_unique<perception::AttitudeStage>());
+    pipeline.addStage(std::make_unique<perception::EscortPerceptionStage>());
+    pipeline.addStage(std::make_unique<control::EscortStage>());
+    pipeline.addStage(std::make_unique<control::GaitStage>());
   }
-  if (source_->info().behavior == "following") {
-    pipeline_->addStage(std::make_unique<perception::PeopleTrackingStage>());
-    pipeline_->addStage(recognitionStage(*source_, config_, seed_));
-    pipeline_->addStage(std::make_unique<control::FollowingStage>());
+  if (behavior == "following") {
+    pipeline.addStage(std::make_unique<perception::PeopleTrackingStage>());
+    pipeline.addStage(recognitionStage(*run.source, config, seed));
+    pipeline.addStage(std::make_unique<control::FollowingStage>());
   }
-  for (auto& stage : extra_stages) pipeline_->addStage(std::move(stage));
+  for (auto& stage : extra_stages) pipeline.addStage(std::move(stage));
   // A mirrored backend audits its own commands; its events arrive here.
-  if (!source_->mirrorsBackend()) pipeline_->addStage(std::make_unique<CommandAuditStage>());
-  return pipeline_->connect(config_, Rng(seed_));
+  if (!run.source->mirrorsBackend()) pipeline.addStage(std::make_unique<CommandAuditStage>());
+  Status status = pipeline.connect(config, Rng(seed));
+  if (!status.isOk()) return status;
+  return run;
+}
+
+Status Backend::restartRefusal() const {
+  if (dynamic_cast<const sim::Simulator*>(source_.get()) == nullptr) {
+    return failedPrecondition("only a simulated run can be restarted; the source '" +
+                              source_->info().kind + "' is not the simulator");
+  }
+  if (has_extra_stages_) {
+    return failedPrecondition(
+        "this backend runs extra stages (remote operation, recording) that a restart would lose; "
+        "start it again instead");
+  }
+  if (running()) return failedPrecondition("stop the simulation before restarting it");
+  return Status::ok();
+}
+
+Status Backend::restart(const std::string& scenario_path, std::optional<std::uint64_t> seed) {
+  if (Status refused = restartRefusal(); !refused.isOk()) return refused;
+  const std::string path = scenario_path.empty() ? scenario_path_ : scenario_path;
+  const Config config = this->config();
+  auto simulator = sim::Simulator::fromScenarioFile(path, seed, config);
+  if (!simulator.isOk()) return simulator.status();
+  const std::uint64_t used_seed = simulator.value()->seed();
+  // The old run's stages stay subscribed while the new ones connect: what
+  // the new run publishes meanwhile reaches them too, and goes with them.
+  auto run = buildRun(std::move(simulator.value()), config, used_seed, {});
+  if (!run.isOk()) return run.status();
+  // The pipeline refers to its source and queue: it goes first.
+  pipeline_.reset();
+  source_.reset();
+  commands_ = std::move(run.value().commands);
+  source_ = std::move(run.value().source);
+  pipeline_ = std::move(run.value().pipeline);
+  seed_ = used_seed;
+  scenario_path_ = path;
+  return Status::ok();
 }
 
 Backend::~Backend() {
@@ -188,6 +244,28 @@ Status Backend::setParameter(const std::string& key, const std::string& value_te
   }
   pipeline_->applyConfig(updated);
   return Status::ok();
+}
+
+Status Backend::storeRefusal() const {
+  if (!source_->mirrorsBackend()) return Status::ok();
+  return failedPrecondition(
+      "the enrolled users of a remote robot are in its own store: manage them there with "
+      "attendant-users (deleting works from here)");
+}
+
+Result<std::vector<recognition::EnrolledUserInfo>> Backend::listEnrolledUsers() const {
+  if (Status refused = storeRefusal(); !refused.isOk()) return refused;
+  return attendant::listEnrolledUsers(config().getString("enrollment.store_path"));
+}
+
+Status Backend::exportEnrolledUser(const std::string& name, const std::string& file) const {
+  if (Status refused = storeRefusal(); !refused.isOk()) return refused;
+  return attendant::exportEnrolledUser(config().getString("enrollment.store_path"), name, file);
+}
+
+Result<std::vector<std::string>> Backend::importEnrolledUsers(const std::string& file) {
+  if (Status refused = storeRefusal(); !refused.isOk()) return refused;
+  return attendant::importEnrolledUsers(config().getString("enrollment.store_path"), file);
 }
 
 Config Backend::config() const {

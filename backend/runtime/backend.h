@@ -18,6 +18,10 @@
 
 namespace attendant {
 
+namespace recognition {
+struct EnrolledUserInfo;
+}
+
 struct BackendOptions {
   std::string scenario_path;  // a scenario YAML file for the simulator
   // A recorded session (MCAP) to replay instead of the simulator; "view"
@@ -68,6 +72,20 @@ class Backend {
   SourceInfo sourceInfo() const { return source_->info(); }
   Duration tick() const { return source_->tick(); }
   std::uint64_t seed() const { return seed_; }
+  // The scenario file the simulator runs; empty for other sources.
+  const std::string& scenarioPath() const { return scenario_path_; }
+
+  // Starts the simulation again: the scenario at `scenario_path` (empty:
+  // the current one) with `seed` (nullopt: the scenario's own), under the
+  // config in force (live edits kept). The bus and so every subscription
+  // stay; the source, the stages and the command queue are new. The new run
+  // is built and connected before the old one is dropped, so a scenario
+  // that fails to load leaves the current run as it was. Refused while
+  // running in real time (stop() first), for sources other than the
+  // simulator (a replayed or mirrored backend), and for a backend created
+  // with extra stages. Must not run concurrently with other calls, and
+  // invalidates clock() (take the new one afterwards).
+  Status restart(const std::string& scenario_path, std::optional<std::uint64_t> seed);
 
   template <typename T>
   Subscription subscribe(Topic<T> topic, typename CallbackFor<T>::type callback) {
@@ -88,15 +106,34 @@ class Backend {
   Status setParameter(const std::string& key, const std::string& value_text);
   Config config() const;
 
+  // The users of the enrollment store in force (enrollment.store_path),
+  // through enrolled_users.h; deleting one is the command ENROLL_DELETE. A
+  // remote robot's store is on the robot: refused there.
+  Result<std::vector<recognition::EnrolledUserInfo>> listEnrolledUsers() const;
+  Status exportEnrolledUser(const std::string& name, const std::string& file) const;
+  Result<std::vector<std::string>> importEnrolledUsers(const std::string& file);
+
   std::vector<msg::StageLatency> stageLatencies() const { return pipeline_->stageLatencies(); }
   LatencyStats::Summary endToEnd() const { return pipeline_->endToEnd(); }
   std::vector<msg::TopicDrops> drops() const { return bus_->drops(); }
   Bus& bus() { return *bus_; }
 
  private:
+  // A source with its command queue and connected pipeline.
+  struct Run {
+    std::unique_ptr<CommandQueue> commands;
+    std::unique_ptr<Source> source;
+    std::unique_ptr<Pipeline> pipeline;
+  };
+
   Backend() = default;
   Status wire(std::unique_ptr<Source> source, Config config, std::uint64_t seed,
               std::vector<std::unique_ptr<Stage>> extra_stages);
+  // Wires the stages of the source's behaviour onto bus_ and connects them.
+  Result<Run> buildRun(std::unique_ptr<Source> source, const Config& config, std::uint64_t seed,
+                       std::vector<std::unique_ptr<Stage>> extra_stages);
+  Status restartRefusal() const;
+  Status storeRefusal() const;
 
   std::unique_ptr<Bus> bus_;
   std::unique_ptr<CommandQueue> commands_;
@@ -105,6 +142,8 @@ class Backend {
   mutable std::mutex config_mutex_;
   Config config_;
   std::uint64_t seed_ = 0;
+  std::string scenario_path_;
+  bool has_extra_stages_ = false;
 };
 
 }  // namespace attendant

@@ -10,6 +10,7 @@ attendant_module(attendant_sim
     world.cpp
     person_motion.cpp
     robot_body.cpp
+    arm_model.cpp
     attitude_model.cpp
     people_bodies.cpp
     face_texture.cpp

@@ -87,6 +87,13 @@ CameraRig::CameraRig(const Scenario& scenario, Rng rng)
       depth_model_(depthOptions(scenario), rng.fork("depth")),
       tracker_(trackerOptions(scenario), rng.fork("skeletons")) {
   addStaticWorld(scenario, &static_scene_);
+  objects_ = scenario.objects;
+  for (const PickableObject& object : objects_) object_positions_.push_back(object.position);
+}
+
+void CameraRig::setObjectPositions(std::vector<std::optional<Eigen::Vector3d>> positions) {
+  positions.resize(objects_.size());
+  object_positions_ = std::move(positions);
 }
 
 Eigen::Isometry3d CameraRig::worldFromOptical(const Pose2D& robot) const {
@@ -129,6 +136,9 @@ CameraCapture CameraRig::capture(Stamp stamp, const Pose2D& robot,
   scene_.clear();
   scene_.boxes = static_scene_.boxes;
   scene_.cylinders = static_scene_.cylinders;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (object_positions_[i]) addObject(objects_[i], *object_positions_[i], &scene_);
+  }
   if (wheelchair) addWheelchair(*wheelchair, grip_bar_height, &scene_);
   const Eigen::Isometry3d world_from_optical = worldFromOptical(robot);
   const Eigen::Vector3d camera_position = world_from_optical.translation();

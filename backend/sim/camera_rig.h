@@ -56,6 +56,10 @@ class CameraRig {
  public:
   CameraRig(const Scenario& scenario, Rng rng);
 
+  // Where the scenario's objects are now (parallel to Scenario::objects;
+  // nullopt: not drawn). Until called, where the scenario puts them.
+  void setObjectPositions(std::vector<std::optional<Eigen::Vector3d>> positions);
+
   // The camera's pose in the world for a robot pose.
   Eigen::Isometry3d worldFromOptical(const Pose2D& robot) const;
 
@@ -71,6 +75,8 @@ class CameraRig {
   PersonView viewOf(const VisiblePerson& person, const Eigen::Isometry3d& optical_from_world) const;
 
   CameraMount mount_;
+  std::vector<PickableObject> objects_;
+  std::vector<std::optional<Eigen::Vector3d>> object_positions_;
   RenderScene static_scene_;
   RenderScene scene_;
   RgbdRenderer renderer_;

@@ -15,7 +15,24 @@ double approach(double current, double target, double max_change) {
 }  // namespace
 
 RobotBody::RobotBody(const RobotSpec& spec, const World& world)
-    : spec_(spec), world_(world), pose_(spec.pose) {}
+    : spec_(spec),
+      world_(world),
+      pose_(spec.pose),
+      chair_in_base_{spec.push_distance + 0.5 * kWheelchairLength, 0.0, 0.0} {
+  chair_ = pose_.compose(chair_in_base_);
+}
+
+void RobotBody::releaseBar() {
+  if (!holdingBar()) return;
+  chair_ = pose_.compose(chair_in_base_);
+  holding_bar_ = false;
+}
+
+void RobotBody::graspBar() {
+  if (!hasWheelchair() || holding_bar_) return;
+  chair_in_base_ = pose_.inverse().compose(chair_);
+  holding_bar_ = true;
+}
 
 void RobotBody::command(double linear, double angular, double t) {
   commanded_linear_ = std::clamp(linear, -spec_.max_linear_speed, spec_.max_linear_speed);
@@ -24,7 +41,15 @@ void RobotBody::command(double linear, double angular, double t) {
 }
 
 Pose2D RobotBody::wheelchairPose() const {
-  return pose_.compose({spec_.push_distance + 0.5 * kWheelchairLength, 0.0, 0.0});
+  return holding_bar_ ? pose_.compose(chair_in_base_) : chair_;
+}
+
+Pose2D RobotBody::barInBaseFrame() const {
+  return pose_.inverse().compose(wheelchairPose()).compose({-kGripBarBehindSeat, 0.0, 0.0});
+}
+
+Pose2D RobotBody::nominalBarInBaseFrame() const {
+  return {spec_.push_distance + 0.5 * kWheelchairLength - kGripBarBehindSeat, 0.0, 0.0};
 }
 
 Eigen::Vector3d RobotBody::gripBarPosition() const {
@@ -32,18 +57,33 @@ Eigen::Vector3d RobotBody::gripBarPosition() const {
   return {bar.x(), bar.y(), kGripBarHeight};
 }
 
-std::vector<Eigen::Vector2d> RobotBody::footprintAt(const Pose2D& pose) const {
-  if (hasWheelchair()) {
-    const Pose2D chair = pose.compose({spec_.push_distance + 0.5 * kWheelchairLength, 0.0, 0.0});
-    return rectangleCorners(chair.position(), chair.yaw, kWheelchairLength, kWheelchairWidth);
+std::vector<std::vector<Eigen::Vector2d>> RobotBody::footprintsAt(const Pose2D& pose) const {
+  if (holdingBar()) {
+    // The chair goes first; the humanoid walks in its wake.
+    const Pose2D chair = pose.compose(chair_in_base_);
+    return {rectangleCorners(chair.position(), chair.yaw, kWheelchairLength, kWheelchairWidth)};
   }
-  // The round base as an octagon, enough for contact with walls and boxes.
+  // A round body as an octagon, enough for contact with walls and boxes.
+  const double radius = hasWheelchair() ? kHumanoidRadius : kBaseRadius;
   std::vector<Eigen::Vector2d> octagon;
   for (int i = 0; i < 8; ++i) {
     const double a = pose.yaw + i * kPi / 4.0;
-    octagon.push_back(pose.position() + kBaseRadius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    octagon.push_back(pose.position() + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
   }
-  return octagon;
+  return {octagon};
+}
+
+std::string RobotBody::hitAt(const Pose2D& pose) const {
+  for (const auto& outline : footprintsAt(pose)) {
+    const int hit = world_.obstacleOverlapping(outline);
+    if (hit >= 0) return world_.obstacleNames()[hit];
+    if (hasWheelchair() && !holding_bar_ &&
+        convexPolygonsOverlap(outline, rectangleCorners(chair_.position(), chair_.yaw,
+                                                        kWheelchairLength, kWheelchairWidth))) {
+      return "wheelchair";
+    }
+  }
+  return {};
 }
 
 std::optional<ContactEvent> RobotBody::step(double t, double dt, double rolling_resistance,
@@ -62,13 +102,12 @@ std::optional<ContactEvent> RobotBody::step(double t, double dt, double rolling_
   next.y += linear_ * std::sin(heading) * dt;
 
   std::optional<ContactEvent> contact;
-  const int hit =
-      (linear_ != 0.0 || angular_ != 0.0) ? world_.obstacleOverlapping(footprintAt(next)) : -1;
-  if (hit >= 0) {
+  const std::string hit = (linear_ != 0.0 || angular_ != 0.0) ? hitAt(next) : std::string();
+  if (!hit.empty()) {
     // Stops dead: the chair's momentum goes into the hands (force spike).
-    if (!in_contact_) contact = ContactEvent{world_.obstacleNames()[hit], previous_linear};
+    if (!in_contact_) contact = ContactEvent{hit, previous_linear};
     in_contact_ = true;
-    contact_obstacle_ = world_.obstacleNames()[hit];
+    contact_obstacle_ = hit;
     accel_ = -previous_linear / dt;
     linear_ = 0.0;
     angular_ = 0.0;
@@ -80,7 +119,7 @@ std::optional<ContactEvent> RobotBody::step(double t, double dt, double rolling_
   }
 
   push_force_ = 0.0;
-  if (hasWheelchair()) {
+  if (holdingBar()) {
     // Force along the heading that keeps the chair moving: rolling resistance
     // and the slope while moving, inertia while changing speed. A chair at
     // rest on level ground needs none.

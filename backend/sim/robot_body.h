@@ -1,7 +1,9 @@
 // The robot's motion in the world: a velocity-commanded base with speed and
 // acceleration limits (the differential-drive base, or the humanoid's
 // walking realised by its gait), and for the humanoid the wheelchair it
-// pushes, which moves only when pushed and stops dead on obstacles.
+// pushes, which moves only when pushed and stops dead on obstacles. The
+// humanoid can let go of the chair (it then stays where it is, an obstacle
+// like any other) and grasp it again wherever it finds it.
 #pragma once
 
 #include <optional>
@@ -36,8 +38,20 @@ class RobotBody {
   double angularVelocity() const { return angular_; }
   double linearAcceleration() const { return accel_; }
   bool hasWheelchair() const { return spec_.type == RobotType::kHumanoidWheelchair; }
-  // Centre of the wheelchair's seat frame; its heading equals the robot's.
+  // The hands are on the grip bar: the chair moves with the robot.
+  bool holdingBar() const { return hasWheelchair() && holding_bar_; }
+  // Lets go of the bar: the chair stays where it is.
+  void releaseBar();
+  // Closes the hands on the bar where it is now: from here on the chair keeps
+  // its present pose relative to the robot.
+  void graspBar();
+  // Centre of the wheelchair's seat frame and the chair's heading.
   Pose2D wheelchairPose() const;
+  // The bar model frame (floor below the bar's centre, x along the chair's
+  // heading) in the robot's base frame: what the bar filter estimates.
+  Pose2D barInBaseFrame() const;
+  // The bar model frame in the base frame while holding the chair as at the start.
+  Pose2D nominalBarInBaseFrame() const;
   // The grip bar centre (where the hands are), at the bar height:
   // kGripBarBehindSeat behind the seat centre.
   Eigen::Vector3d gripBarPosition() const;
@@ -53,15 +67,22 @@ class RobotBody {
   // m, the grip bar's centre behind the seat centre along the chair's heading:
   // the one place the bar's position is defined (rendered, ground truth).
   static constexpr double kGripBarBehindSeat = 0.40;
-  static constexpr double kBaseRadius = 0.25;     // m, diff-drive footprint
-  static constexpr double kCommandTimeout = 0.5;  // s
+  static constexpr double kBaseRadius = 0.25;      // m, diff-drive footprint
+  static constexpr double kHumanoidRadius = 0.25;  // m, the walking humanoid's footprint
+  static constexpr double kCommandTimeout = 0.5;   // s
 
  private:
-  std::vector<Eigen::Vector2d> footprintAt(const Pose2D& pose) const;
+  // The outlines that must stay clear of obstacles at a robot pose.
+  std::vector<std::vector<Eigen::Vector2d>> footprintsAt(const Pose2D& pose) const;
+  // The obstacle name a robot pose would hit, or empty.
+  std::string hitAt(const Pose2D& pose) const;
 
   const RobotSpec spec_;
   const World& world_;
   Pose2D pose_;
+  bool holding_bar_ = true;
+  Pose2D chair_in_base_;  // the seat centre in the base frame while holding
+  Pose2D chair_;          // the seat centre in the world while not holding
   double linear_ = 0.0;
   double angular_ = 0.0;
   double accel_ = 0.0;

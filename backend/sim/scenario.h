@@ -68,6 +68,9 @@ struct RobotSpec {
   double max_linear_accel = 1.0;   // m/s^2
   double max_angular_accel = 3.0;  // rad/s^2
   double odometry_drift = 0.02;    // 1, std of the relative error of travelled distance
+  // Humanoid only: the feet slip, so the footstep odometry is off by a scale
+  // and a heading drift drawn once per run (std of both, 1 and rad/m).
+  double walking_slip = 0.02;
   // Humanoid only: the wheelchair it pushes, with its seated user.
   double wheelchair_mass = 95.0;  // kg, chair and user
   // m, robot base to the back of the wheelchair's footprint, along the heading;

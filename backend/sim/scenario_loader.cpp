@@ -92,7 +92,8 @@ void readMap(YamlMapReader map, Scenario* scenario) {
 
 void readRobot(YamlMapReader r, RobotSpec* robot) {
   r.allowKeys({"type", "pose", "max_linear_speed", "max_angular_speed", "max_linear_accel",
-               "max_angular_accel", "odometry_drift", "wheelchair_mass", "push_distance"});
+               "max_angular_accel", "odometry_drift", "walking_slip", "wheelchair_mass",
+               "push_distance"});
   const std::string type = r.requiredChoice("type", {"diff_drive", "humanoid_wheelchair"});
   robot->type = type == "diff_drive" ? RobotType::kDiffDrive : RobotType::kHumanoidWheelchair;
   robot->pose = pose(r, "pose", true);
@@ -104,6 +105,7 @@ void readRobot(YamlMapReader r, RobotSpec* robot) {
   robot->max_angular_accel =
       r.number("max_angular_accel", robot->max_angular_accel, 0.05, 20, "rad/s^2");
   robot->odometry_drift = r.number("odometry_drift", robot->odometry_drift, 0, 0.5, "(fraction)");
+  robot->walking_slip = r.number("walking_slip", robot->walking_slip, 0, 0.3, "(fraction)");
   robot->wheelchair_mass = r.number("wheelchair_mass", robot->wheelchair_mass, 10, 300, "kg");
   robot->push_distance = r.number("push_distance", robot->push_distance, 0.2, 1.5, "m");
 }

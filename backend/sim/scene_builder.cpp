@@ -78,15 +78,16 @@ void addStaticWorld(const Scenario& scenario, RenderScene* scene) {
     addBox(makeTransform({box.center.x(), box.center.y(), 0.5 * box.size.z()}, 0, 0, box.yaw),
            box.size, toRgb(box.color), object_ids::kStatic, scene);
   }
-  for (const PickableObject& object : scenario.objects) {
-    Cylinder cylinder;
-    cylinder.world_from_cylinder = makeTransform(object.position, 0, 0, 0);
-    cylinder.radius = object.radius;
-    cylinder.height = object.height;
-    cylinder.color = toRgb(object.color);
-    cylinder.object_id = object_ids::kObjects;
-    scene->cylinders.push_back(cylinder);
-  }
+}
+
+void addObject(const PickableObject& object, const Eigen::Vector3d& position, RenderScene* scene) {
+  Cylinder cylinder;
+  cylinder.world_from_cylinder = makeTransform(position, 0, 0, 0);
+  cylinder.radius = object.radius;
+  cylinder.height = object.height;
+  cylinder.color = toRgb(object.color);
+  cylinder.object_id = object_ids::kObjects;
+  scene->cylinders.push_back(cylinder);
 }
 
 void addWheelchair(const Pose2D& chair, double grip_bar_height, RenderScene* scene) {

@@ -21,8 +21,11 @@ inline constexpr int kObjects = 2;        // things to pick up
 inline constexpr int kFirstPerson = 100;  // person i has kFirstPerson + i
 }  // namespace object_ids
 
-// The floor (a large thin box), walls, boxes and objects. Built once per run.
+// The floor (a large thin box), walls and boxes. Built once per run.
 void addStaticWorld(const Scenario& scenario, RenderScene* scene);
+
+// A pickable object standing with its base at `position` (world).
+void addObject(const PickableObject& object, const Eigen::Vector3d& position, RenderScene* scene);
 
 // The wheelchair with its seat centre at `chair` (heading = chair.yaw): frame,
 // seat, backrest, two large rear wheels, two casters, footrest and the grip

@@ -3,12 +3,14 @@
 #include <cmath>
 
 #include "backend/core/logging.h"
+#include "backend/msgs/manipulation_topics.h"
 #include "backend/sim/scenario_loader.h"
 
 namespace attendant::sim {
 namespace {
 
 constexpr double kHandForceRate = 100.0;     // Hz
+constexpr double kArmStateRate = 10.0;       // Hz
 constexpr double kOdometryRate = 50.0;       // Hz
 constexpr double kGroundTruthRate = 30.0;    // Hz
 constexpr int kLaserBeams = 361;             // 180 deg at 0.5 deg
@@ -55,6 +57,7 @@ Simulator::Simulator(Scenario scenario, std::uint64_t seed, Duration tick)
       tick_(tick),
       world_(scenario_),
       robot_(scenario_.robot, world_),
+      arms_(scenario_.objects),
       attitude_(scenario_.imu, scenario_.robot.type == RobotType::kHumanoidWheelchair,
                 Rng(seed).fork("sim/imu")),
       laser_rng_(Rng(seed).fork("sim/laser")),
@@ -68,9 +71,17 @@ Simulator::Simulator(Scenario scenario, std::uint64_t seed, Duration tick)
     people_.push_back(std::make_unique<PersonMotion>(
         spec, start, [kinematics](double speed) { return kinematics->strideLength(speed); }));
   }
+  if (scenario_.robot.type == RobotType::kHumanoidWheelchair) {
+    Rng slip = Rng(seed).fork("sim/walking_slip");
+    odometry_scale_bias_ = slip.normal(0.0, scenario_.robot.walking_slip);
+    odometry_heading_bias_ = slip.normal(0.0, scenario_.robot.walking_slip);
+  }
   imu_stream_ = scheduler_.addStream("imu", scenario_.imu.rate_hz);
   odometry_stream_ = scheduler_.addStream("odometry", kOdometryRate);
-  if (robot_.hasWheelchair()) hand_stream_ = scheduler_.addStream("hand_force", kHandForceRate);
+  if (robot_.hasWheelchair()) {
+    hand_stream_ = scheduler_.addStream("hand_force", kHandForceRate);
+    arm_stream_ = scheduler_.addStream("arm_state", kArmStateRate);
+  }
   if (scenario_.robot.type == RobotType::kDiffDrive && scenario_.laser.enabled) {
     laser_stream_ = scheduler_.addStream("laser", scenario_.laser.rate_hz);
   }
@@ -99,6 +110,11 @@ Status Simulator::connect(Bus& bus, CommandQueue& commands) {
       bus.subscribe(topics::kCmdVel, [this](const std::shared_ptr<const msg::BaseVelocity>& cmd) {
         std::lock_guard<std::mutex> lock(cmd_vel_mutex_);
         pending_cmd_vel_ = *cmd;
+      });
+  arm_subscription_ =
+      bus.subscribe(topics::kArmCommand, [this](const std::shared_ptr<const msg::ArmCommand>& cmd) {
+        std::lock_guard<std::mutex> lock(cmd_vel_mutex_);
+        pending_arm_commands_.push_back(*cmd);
       });
   // The first sample of every stream is at t = 0.
   publishDue(bus, scheduler_.advanceTo(clock_.now()));
@@ -135,13 +151,16 @@ void Simulator::advanceWorld(double t, double dt) {
       robot_.command(pending_cmd_vel_->linear, pending_cmd_vel_->angular, t);
       pending_cmd_vel_.reset();
     }
+    for (const msg::ArmCommand& command : pending_arm_commands_) arms_.command(command, t);
+    pending_arm_commands_.clear();
   }
+  arms_.step(t, robot_);
   const FloorRegion* floor = world_.floorAt(robot_.pose().position());
   const double resistance = floor != nullptr ? floor->rolling_resistance : 0.015;
   const double slope = floor != nullptr && floor->type == FloorType::kSlope ? floor->slope : 0.0;
   if (auto contact = robot_.step(t, dt, resistance, slope)) {
     attitude_.onContact(t, std::abs(contact->speed_before));
-    contacts_.push_back((robot_.hasWheelchair() ? "wheelchair:" : "robot:") + contact->obstacle);
+    contacts_.push_back((robot_.holdingBar() ? "wheelchair:" : "robot:") + contact->obstacle);
   }
   for (std::size_t i = 0; i < people_.size(); ++i) {
     if (scenario_.people[i].role == PersonRole::kWheelchairUser) {
@@ -150,13 +169,16 @@ void Simulator::advanceWorld(double t, double dt) {
     people_[i]->step(t, dt);
   }
   // Odometry integrates the true motion with a relative error on distance
-  // and a small heading error: it drifts away from the map frame.
+  // and a small heading error: it drifts away from the map frame. The
+  // humanoid's slip adds a systematic part that does not average out.
   const double distance = robot_.linearVelocity() * dt;
   const double noisy_distance =
-      distance * (1.0 + odometry_rng_.normal(0.0, scenario_.robot.odometry_drift));
+      distance *
+      (1.0 + odometry_scale_bias_ + odometry_rng_.normal(0.0, scenario_.robot.odometry_drift));
   const double noisy_turn =
-      robot_.angularVelocity() * dt +
-      std::abs(distance) * odometry_rng_.normal(0.0, 0.5 * scenario_.robot.odometry_drift);
+      robot_.angularVelocity() * dt * (1.0 + odometry_scale_bias_) +
+      std::abs(distance) * (odometry_heading_bias_ +
+                            odometry_rng_.normal(0.0, 0.5 * scenario_.robot.odometry_drift));
   odometry_pose_ = odometry_pose_.compose({noisy_distance, 0.0, noisy_turn});
 }
 
@@ -166,6 +188,8 @@ void Simulator::publishDue(Bus& bus, const std::vector<RateScheduler::Due>& due)
       publishImu(bus, sample.stamp);
     } else if (sample.stream == hand_stream_) {
       publishHandForce(bus, sample.stamp);
+    } else if (sample.stream == arm_stream_) {
+      publishArmState(bus, sample.stamp);
     } else if (sample.stream == odometry_stream_) {
       publishOdometry(bus, sample.stamp);
     } else if (sample.stream == laser_stream_) {
@@ -195,11 +219,17 @@ void Simulator::publishImu(Bus& bus, Stamp stamp) {
 void Simulator::publishHandForce(Bus& bus, Stamp stamp) {
   msg::HandForce force;
   force.header = {stamp, frames::kBase};
-  force.grasping = true;
+  force.grasping = robot_.holdingBar();
   // The push is shared by both hands.
   force.left = {0.5 * robot_.pushForce(), 0.0, 0.0};
   force.right = force.left;
   bus.publish(topics::kHandForce, std::move(force));
+}
+
+void Simulator::publishArmState(Bus& bus, Stamp stamp) {
+  msg::ArmState state = arms_.state(robot_);
+  state.header = {stamp, frames::kBase};
+  bus.publish(topics::kArmState, std::move(state));
 }
 
 void Simulator::publishOdometry(Bus& bus, Stamp stamp) {
@@ -242,6 +272,15 @@ void Simulator::publishCamera(Bus& bus, Stamp stamp) {
   }
   std::optional<Pose2D> chair;
   if (robot_.hasWheelchair()) chair = robot_.wheelchairPose();
+  // Held objects are out of the head camera's view (at the robot's side, or
+  // in the user's lap below the backrest).
+  std::vector<std::optional<Eigen::Vector3d>> objects;
+  for (const ObjectPlacement& object : arms_.objects()) {
+    objects.push_back(object.holder == ObjectPlacement::Holder::kWorld
+                          ? std::optional<Eigen::Vector3d>(object.position)
+                          : std::nullopt);
+  }
+  camera_->setObjectPositions(objects);
   CameraCapture capture =
       camera_->capture(stamp, robot_.pose(), chair, RobotBody::kGripBarHeight, people);
   bus.publish(topics::kCameraColor, std::move(capture.color));
@@ -280,7 +319,7 @@ void Simulator::publishGroundTruth(Bus& bus, Stamp stamp) {
   truth.has_wheelchair = robot_.hasWheelchair();
   if (truth.has_wheelchair) {
     const Eigen::Vector3d bar = robot_.gripBarPosition();
-    truth.wheelchair = makeTransform(bar, 0.0, 0.0, robot_.pose().yaw);
+    truth.wheelchair = makeTransform(bar, 0.0, 0.0, robot_.wheelchairPose().yaw);
   }
   for (std::size_t i = 0; i < people_.size(); ++i) {
     msg::GroundTruthPerson person;

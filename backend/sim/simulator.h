@@ -17,6 +17,7 @@
 #include "backend/runtime/command_queue.h"
 #include "backend/runtime/rate_scheduler.h"
 #include "backend/runtime/source.h"
+#include "backend/sim/arm_model.h"
 #include "backend/sim/attitude_model.h"
 #include "backend/sim/camera_rig.h"
 #include "backend/sim/people_bodies.h"
@@ -60,6 +61,7 @@ class Simulator final : public Source {
   void publishDue(Bus& bus, const std::vector<RateScheduler::Due>& due);
   void publishImu(Bus& bus, Stamp stamp);
   void publishHandForce(Bus& bus, Stamp stamp);
+  void publishArmState(Bus& bus, Stamp stamp);
   void publishOdometry(Bus& bus, Stamp stamp);
   void publishLaser(Bus& bus, Stamp stamp);
   void publishGroundTruth(Bus& bus, Stamp stamp);
@@ -74,6 +76,7 @@ class Simulator final : public Source {
   SimClock clock_;
   World world_;
   RobotBody robot_;
+  ArmModel arms_;
   std::vector<std::unique_ptr<PersonMotion>> people_;
   std::vector<PersonBody> bodies_;
   std::vector<std::string> warnings_;  // missing real data, reported at connect
@@ -84,6 +87,7 @@ class Simulator final : public Source {
   RateScheduler scheduler_;
   int imu_stream_ = -1;
   int hand_stream_ = -1;
+  int arm_stream_ = -1;
   int odometry_stream_ = -1;
   int laser_stream_ = -1;
   int truth_stream_ = -1;
@@ -94,9 +98,13 @@ class Simulator final : public Source {
   Subscription cmd_vel_subscription_;
   std::mutex cmd_vel_mutex_;
   std::optional<msg::BaseVelocity> pending_cmd_vel_;
+  Subscription arm_subscription_;
+  std::vector<msg::ArmCommand> pending_arm_commands_;  // guarded by cmd_vel_mutex_
 
   Pose2D odometry_pose_;
-  std::vector<std::string> contacts_;  // every contact so far, "wheelchair:box_1"
+  double odometry_scale_bias_ = 0.0;    // 1, the humanoid's slip (fixed per run)
+  double odometry_heading_bias_ = 0.0;  // rad per metre walked
+  std::vector<std::string> contacts_;   // every contact so far, "wheelchair:box_1"
   Stamp last_imu_stamp_;
 };
 

@@ -18,8 +18,11 @@ double pointSegmentDistance(const Eigen::Vector2d& p, const Segment& s) {
   return (s.a + t * ab - p).norm();
 }
 
-// Separating axis test for two convex polygons.
-bool convexOverlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+}  // namespace
+
+// Separating axis test.
+bool convexPolygonsOverlap(const std::vector<Eigen::Vector2d>& a,
+                           const std::vector<Eigen::Vector2d>& b) {
   for (const auto* polygon : {&a, &b}) {
     for (std::size_t i = 0; i < polygon->size(); ++i) {
       const Eigen::Vector2d edge = (*polygon)[(i + 1) % polygon->size()] - (*polygon)[i];
@@ -39,8 +42,6 @@ bool convexOverlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eige
   }
   return true;
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector2d> rectangleCorners(const Eigen::Vector2d& center, double yaw,
                                               double length, double width) {
@@ -88,7 +89,7 @@ const FloorRegion* World::floorAt(const Eigen::Vector2d& point) const {
 
 int World::obstacleOverlapping(const std::vector<Eigen::Vector2d>& polygon) const {
   for (std::size_t i = 0; i < outlines_.size(); ++i) {
-    if (convexOverlap(polygon, outlines_[i])) return static_cast<int>(i);
+    if (convexPolygonsOverlap(polygon, outlines_[i])) return static_cast<int>(i);
   }
   return -1;
 }

@@ -52,6 +52,10 @@ double castRay(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
                const std::vector<Segment>& segments, const std::vector<Circle>& circles,
                double max_range);
 
+// Whether two convex polygons (counter-clockwise corners) overlap.
+bool convexPolygonsOverlap(const std::vector<Eigen::Vector2d>& a,
+                           const std::vector<Eigen::Vector2d>& b);
+
 // The four corners, counter-clockwise, of a rectangle of `length` x `width`
 // centred at `center` with heading `yaw`.
 std::vector<Eigen::Vector2d> rectangleCorners(const Eigen::Vector2d& center, double yaw,

@@ -697,3 +697,67 @@ escort:
     max: 100
     doc: "Particle sets of the bar and face filters are published on every n-th processed frame."
     live: false
+  object_floor_height:
+    type: double
+    default: 0.04
+    unit: "m"
+    min: 0.0
+    max: 0.3
+    doc: "Floor objects: depth points at or below this height are floor (noise included)."
+    live: false
+  object_max_range:
+    type: double
+    default: 3.5
+    unit: "m"
+    min: 0.5
+    max: 4.5
+    doc: "Floor objects: farthest horizontal distance from the base looked at."
+    live: false
+  object_cluster_tolerance:
+    type: double
+    default: 0.08
+    unit: "m"
+    min: 0.005
+    max: 0.3
+    doc: "Floor objects: neighbour distance within one Euclidean cluster."
+    live: false
+  object_min_points:
+    type: int
+    default: 8
+    unit: "points"
+    min: 3
+    max: 10000
+    doc: "Floor objects: smallest cluster that counts."
+    live: false
+  object_max_extent:
+    type: double
+    default: 0.35
+    unit: "m"
+    min: 0.05
+    max: 2.0
+    doc: "Floor objects: largest horizontal size of a pickable object (walls, furniture and the chair are larger)."
+    live: false
+  object_min_top:
+    type: double
+    default: 0.08
+    unit: "m"
+    min: 0.02
+    max: 1.0
+    doc: "Floor objects: an object's top is at least this high (flatter clusters are floor noise)."
+    live: false
+  bar_search_sigma_xy:
+    type: double
+    default: 0.08
+    unit: "m"
+    min: 0.001
+    max: 0.5
+    doc: "Grip-bar filter when coming back to the chair: spread of the particles' initial position around the holding position."
+    live: false
+  bar_search_sigma_yaw:
+    type: double
+    default: 0.1
+    unit: "rad"
+    min: 0.001
+    max: 1.0
+    doc: "Grip-bar filter when coming back to the chair: spread of the initial yaw."
+    live: false

@@ -6,10 +6,13 @@ attendant_test(test_console
   SOURCES
     console_e2e_test.cpp
     console_remote_test.cpp
+    enrolled_users_test.cpp
     escort_overlay_test.cpp
+    frame_work_meter_test.cpp
     parameter_adapter_test.cpp
     scene_adapter_test.cpp
     session_review_test.cpp
+    simulation_controller_test.cpp
     skeleton_overlay_test.cpp
   DEPENDS attendant_gui_lib attendant_qt_test_app Qt5::Test
   LABELS gui)

@@ -186,6 +186,41 @@ TEST_F(OverlayViewTest, FeederKeepsTheFaceEstimateUntilCleared) {
   EXPECT_EQ(firstOf(view_.layer(kFaceFilterLayer), OverlayItem::Kind::kLines), nullptr);
 }
 
+TEST_F(OverlayViewTest, OverlaysOlderThanTheImageByHalfASecondAreCleared) {
+  // Away from the chair the escort stops its face filter: the last estimate
+  // must not stay drawn on the new images.
+  CameraOverlayFeeder feeder(Config(), "escort");
+  auto face = std::make_shared<msg::FaceEstimate>();
+  face->header.stamp = Stamp::fromSeconds(10.0);
+  face->position = Eigen::Vector3d(1.0, 0.0, 1.2);
+  auto obstacle = std::make_shared<msg::ObstacleEstimate>();
+  obstacle->found = true;
+  obstacle->nearest = Eigen::Vector3d(2.0, 0.0, 0.2);
+  auto image = [](double t) {
+    auto color = std::make_shared<msg::RawImage>();
+    color->header.stamp = Stamp::fromSeconds(t);
+    return color;
+  };
+  BridgeFrame first;
+  first.face = face;
+  first.color = image(10.0);
+  feeder.feed(first, 640, 480, view_);
+  EXPECT_FALSE(view_.layer(kFaceFilterLayer).items.isEmpty());
+
+  BridgeFrame still_fresh;
+  still_fresh.color = image(10.4);
+  feeder.feed(still_fresh, 640, 480, view_);
+  EXPECT_FALSE(view_.layer(kFaceFilterLayer).items.isEmpty());
+
+  BridgeFrame later;  // the obstacle check still runs; the face filter does not
+  obstacle->header.stamp = Stamp::fromSeconds(10.6);
+  later.obstacle = obstacle;
+  later.color = image(10.6);
+  feeder.feed(later, 640, 480, view_);
+  EXPECT_TRUE(view_.layer(kFaceFilterLayer).items.isEmpty());
+  EXPECT_FALSE(view_.layer(kObstacleLayer).items.isEmpty());
+}
+
 TEST(EscortOverlayTest, BarParticlesAreOneDotEachAtTheirBarCentre) {
   msg::ParticleSet set;
   set.filter = "wheelchair_bar";

@@ -37,6 +37,20 @@ TEST(SkeletonAdapterTest, ProjectsWithTheKinectIntrinsics) {
   EXPECT_DOUBLE_EQ(CameraProjection::kinectFor(320, 240).fx, 262.5);
 }
 
+TEST(SkeletonAdapterTest, AClickPicksTheBodyWithTheNearestJoint) {
+  auto skeletons = oneBody(Eigen::Vector3d(-0.5, 0.0, 2.5));  // hip at pixel (214.5, 239.5)
+  auto other = oneBody(Eigen::Vector3d(0.5, 0.0, 2.5));       // hip at pixel (424.5, 239.5)
+  other.bodies[0].body_id = 9;
+  skeletons.bodies.push_back(other.bodies[0]);
+  const auto camera = CameraProjection::kinectFor(640, 480);
+  EXPECT_EQ(bodyAt(skeletons, camera, QPointF(420, 245)), std::optional<std::uint32_t>(9));
+  EXPECT_EQ(bodyAt(skeletons, camera, QPointF(210, 230)), std::optional<std::uint32_t>(7));
+  EXPECT_FALSE(bodyAt(skeletons, camera, QPointF(320, 400)));  // nobody within 40 px
+  // Untracked joints cannot be clicked.
+  for (auto& state : skeletons.bodies[1].states) state = msg::JointState::kNotTracked;
+  EXPECT_FALSE(bodyAt(skeletons, camera, QPointF(424.5, 239.5), 20.0));
+}
+
 TEST(SkeletonAdapterTest, UntrackedJointsAreLeftOut) {
   auto skeletons = oneBody(Eigen::Vector3d(0, 0, 2));
   for (auto& state : skeletons.bodies[0].states) state = msg::JointState::kNotTracked;

@@ -8,6 +8,7 @@ attendant_test(test_widgets
     camera_view_test.cpp
     command_pad_test.cpp
     depth_colormap_test.cpp
+    enrolled_users_panel_test.cpp
     enrollment_panel_test.cpp
     event_log_view_test.cpp
     parameter_panel_test.cpp
@@ -15,6 +16,7 @@ attendant_test(test_widgets
     behavior_view_test.cpp
     membership_panel_test.cpp
     recognition_view_test.cpp
+    simulation_controls_test.cpp
     timeline_widget_test.cpp
   DEPENDS attendant_widgets attendant_qt_test_app Qt5::Test
   LABELS gui)

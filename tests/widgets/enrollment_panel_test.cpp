@@ -29,6 +29,22 @@ EnrollmentProgress capturing() {
   return p;
 }
 
+TEST(EnrollmentPanelTest, ShowsThePickedPersonUntilCleared) {
+  attendant::testing::qtTestApp();
+  EnrollmentPanel panel;
+  EXPECT_EQ(panel.pickedBody(), 0u);
+  EXPECT_TRUE(panel.pickedText().contains("nearest the camera"));
+  panel.setPickedBody(4);
+  EXPECT_EQ(panel.pickedBody(), 4u);
+  EXPECT_TRUE(panel.pickedText().contains("body 4"));
+  auto* clear = panel.findChild<QPushButton*>("enrollUnpick");
+  ASSERT_NE(clear, nullptr);
+  ASSERT_TRUE(clear->isEnabled());
+  QTest::mouseClick(clear, Qt::LeftButton);
+  EXPECT_EQ(panel.pickedBody(), 0u);
+  EXPECT_FALSE(clear->isEnabled());
+}
+
 TEST(EnrollmentPanelTest, StartNeedsANameAndTheConsent) {
   attendant::testing::qtTestApp();
   EnrollmentPanel panel;

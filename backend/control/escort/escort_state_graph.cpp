@@ -13,6 +13,8 @@ constexpr EscortEvent kEvents[] = {
     EscortEvent::kObstacleAhead,   EscortEvent::kCollision,    EscortEvent::kStopGesture,
     EscortEvent::kArrivedAtObject, EscortEvent::kObjectPicked, EscortEvent::kArrivedAtChair,
     EscortEvent::kBarRecognised,   EscortEvent::kGrasped,      EscortEvent::kFaceFound,
+    EscortEvent::kObjectNotFound,  EscortEvent::kPickFailed,   EscortEvent::kBarMisaligned,
+    EscortEvent::kGraspFailed,
 };
 
 // The machine keeps flags besides its state (hands off the bar, carrying an

@@ -42,6 +42,8 @@ const char* escortStateName(EscortState state) {
       return "turning_right";
     case EscortState::kSuspended:
       return "suspended";
+    case EscortState::kWaitingForPointing:
+      return "waiting_for_pointing";
     case EscortState::kWalkingToObject:
       return "walking_to_object";
     case EscortState::kPickingUp:
@@ -78,6 +80,14 @@ const char* escortEventName(EscortEvent event) {
       return "grasped";
     case EscortEvent::kFaceFound:
       return "face_found";
+    case EscortEvent::kObjectNotFound:
+      return "object_not_found";
+    case EscortEvent::kPickFailed:
+      return "pick_failed";
+    case EscortEvent::kBarMisaligned:
+      return "bar_misaligned";
+    case EscortEvent::kGraspFailed:
+      return "grasp_failed";
   }
   return "unknown";
 }
@@ -100,8 +110,12 @@ std::vector<msg::CommandKind> EscortStateMachine::allowedCommands() const {
     for (Kind k : {kForward, kBackward, kLeft, kRight}) allowed.push_back(k);
   }
   if (idle && holdingBar() && !carrying_object_) allowed.push_back(kLeave);
+  if (state_ == EscortState::kWaitingForPointing) {
+    // Pointing is the answer; an operator gives the same directions with the pad.
+    for (Kind k : {kForward, kLeft, kRight}) allowed.push_back(k);
+  }
   if (state_ == EscortState::kWalkingToObject || state_ == EscortState::kPickingUp ||
-      (state_ == EscortState::kSuspended && away_)) {
+      state_ == EscortState::kWaitingForPointing || (state_ == EscortState::kSuspended && away_)) {
     allowed.push_back(kReturn);
   }
   if (state_ == EscortState::kWaitingForFace) allowed.push_back(kHandOver);
@@ -125,6 +139,15 @@ EscortStateMachine::Outcome EscortStateMachine::handleCommand(msg::CommandKind k
   }
   outcome.accepted = true;
   const bool resuming = state_ == EscortState::kSuspended;
+  if (state_ == EscortState::kWaitingForPointing &&
+      (kind == kForward || kind == kLeft || kind == kRight)) {
+    away_ = true;
+    outcome.transition =
+        moveTo(EscortState::kWalkingToObject, "pointed " + msg::commandKindName(kind),
+               "I see it. I will fetch it for you. Please wait here.");
+    outcome.reason = "now " + std::string(escortStateName(state_));
+    return outcome;
+  }
   switch (kind) {
     case kForward:
     case kBackward:
@@ -159,11 +182,16 @@ EscortStateMachine::Outcome EscortStateMachine::handleCommand(msg::CommandKind k
                  kind == kEmergency ? "Emergency stop." : "Stopping. Tell me where to go next.");
       break;
     case kLeave:
-      away_ = true;
-      outcome.transition = moveTo(EscortState::kWalkingToObject, "leave requested",
-                                  "I will fetch it for you. Please wait here.");
+      outcome.transition = moveTo(EscortState::kWaitingForPointing, "leave requested",
+                                  "What shall I fetch? Please point at it.");
       break;
     case kReturn:
+      if (state_ == EscortState::kWaitingForPointing) {
+        // Nothing was pointed at: the hands never left the bar.
+        outcome.transition =
+            moveTo(EscortState::kWaiting, "fetch cancelled", "All right. Tell me where to go.");
+        break;
+      }
       outcome.transition =
           moveTo(EscortState::kReturning, "return requested", "Coming back to the wheelchair.");
       break;
@@ -215,14 +243,44 @@ std::optional<Transition> EscortStateMachine::handleEvent(EscortEvent event) {
                       "Looking for the grip bar.");
       }
       break;
+    case EscortEvent::kBarMisaligned:
+      if (state_ == EscortState::kRecognisingBar) {
+        return moveTo(EscortState::kReturning, "stepping up to the grip bar",
+                      "Getting closer to the wheelchair.");
+      }
+      break;
     case EscortEvent::kBarRecognised:
       if (state_ == EscortState::kRecognisingBar) {
         return moveTo(EscortState::kGrasping, "grip bar recognised", "Taking the wheelchair.");
       }
       break;
+    case EscortEvent::kGraspFailed:
+      if (state_ == EscortState::kGrasping) {
+        if (++grasp_failures_ >= kMaxGraspAttempts) {
+          grasp_failures_ = 0;
+          return moveTo(EscortState::kSuspended, "could not grasp the grip bar",
+                        "I cannot get hold of the wheelchair. Please help me.");
+        }
+        return moveTo(EscortState::kRecognisingBar, "missed the grip bar",
+                      "Missed. Looking at the grip bar again.");
+      }
+      break;
+    case EscortEvent::kObjectNotFound:
+      if (state_ == EscortState::kWalkingToObject) {
+        return moveTo(EscortState::kSuspended, "object not found",
+                      "I cannot find it. Tell me to come back.");
+      }
+      break;
+    case EscortEvent::kPickFailed:
+      if (state_ == EscortState::kPickingUp) {
+        return moveTo(EscortState::kSuspended, "could not pick it up",
+                      "I cannot pick it up. Tell me to come back.");
+      }
+      break;
     case EscortEvent::kGrasped:
       if (state_ == EscortState::kGrasping) {
         away_ = false;
+        grasp_failures_ = 0;
         if (carrying_object_) {
           return moveTo(EscortState::kWaitingForFace, "holding the bar with the object",
                         "I have your object. Please look back to take it.");
@@ -252,8 +310,7 @@ EscortStateMachine::Motion EscortStateMachine::motion(double push_speed, double 
     case EscortState::kTurningRight:
       return {0.0, -turn_rate};
     default:
-      // Walking to the object and back needs the detached humanoid's
-      // navigation, which the simulator does not model yet: the robot stands.
+      // Away from the chair the fetch task steers (EscortStage); otherwise the robot stands.
       return {};
   }
 }

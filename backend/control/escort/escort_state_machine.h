@@ -21,8 +21,9 @@ enum class EscortState {
   kPushingBackward,
   kTurningLeft,
   kTurningRight,
-  kSuspended,        // stopped by an obstacle, a collision or a stop; waits for an instruction
-  kWalkingToObject,  // released the bar, walking to the object the user pointed at
+  kSuspended,           // stopped by an obstacle, a collision or a stop; waits for an instruction
+  kWaitingForPointing,  // asked to fetch something: waits for the user to point at it
+  kWalkingToObject,     // released the bar, walking to the object the user pointed at
   kPickingUp,
   kReturning,       // walking back to where the wheelchair was left
   kRecognisingBar,  // looking for the grip bar with the particle filter
@@ -39,9 +40,13 @@ enum class EscortEvent {
   kArrivedAtObject,
   kObjectPicked,
   kArrivedAtChair,
-  kBarRecognised,  // the bar filter converged
+  kBarRecognised,  // the bar filter converged, the bar within the arms' reach
   kGrasped,
-  kFaceFound,  // the user looked back
+  kFaceFound,       // the user looked back
+  kObjectNotFound,  // walked the pointed direction without seeing the object
+  kPickFailed,      // the hand closed on nothing, or the object was out of reach
+  kBarMisaligned,   // the bar is found but too far from the holding position: step up to it
+  kGraspFailed,     // the hands missed the bar
 };
 const char* escortEventName(EscortEvent event);
 
@@ -52,6 +57,9 @@ struct Transition {
   std::string reason;
   std::string speech;
 };
+
+// Grasp attempts before the robot gives up and asks for help.
+inline constexpr int kMaxGraspAttempts = 3;
 
 // Not thread-safe; owned by the escort stage.
 class EscortStateMachine {
@@ -90,6 +98,7 @@ class EscortStateMachine {
   EscortState state_ = EscortState::kWaiting;
   std::string reason_ = "started: waiting for an instruction";
   bool relearn_requested_ = false;
+  int grasp_failures_ = 0;        // since arriving back at the chair
   bool away_ = false;             // the hands are off the bar (between leave and grasp)
   bool carrying_object_ = false;  // picked up, not yet handed over
 };

@@ -2,6 +2,10 @@
 # face particle filter, gestures from 3D feature points, and the stage that runs them on
 # the head camera's frames.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+# PCL's Euclidean clustering finds objects on the floor; only its individual
+# libraries are linked (${PCL_LIBRARIES} would drag in VTK and Qt).
+find_package(PCL REQUIRED COMPONENTS common kdtree octree search sample_consensus filters
+             segmentation)
 # The bar model is compiled in, so executables run from any directory.
 set(escort_embedded_sources "")
 attendant_embed_resource(escort_embedded_sources wheelchairGripBarModel
@@ -14,7 +18,9 @@ attendant_module(attendant_perception_escort
     bar_particle_filter.cpp
     face_particle_filter.cpp
     gesture_recognizer.cpp
+    floor_object_detector.cpp
     escort_perception_stage.cpp
     ${escort_embedded_sources}
   DEPENDS attendant_core attendant_msgs attendant_runtime_base Eigen3::Eigen opencv_core
-          opencv_imgproc)
+          opencv_imgproc pcl_segmentation pcl_search pcl_kdtree pcl_common)
+target_include_directories(attendant_perception_escort SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "backend/core/logging.h"
+#include "backend/msgs/manipulation_topics.h"
 
 namespace attendant::perception {
 namespace {
@@ -39,6 +40,18 @@ msg::CommandKind commandOf(msg::GestureKind kind) {
   return ::attendant::Command_Kind_KIND_UNSPECIFIED;
 }
 
+// Away from the chair (or not yet holding it again) the seated user is not
+// in front of the camera: gestures and the face filter would read the room.
+bool awayFromUser(const std::string& state) {
+  return state == "walking_to_object" || state == "picking_up" || state == "returning" ||
+         state == "recognising_bar" || state == "grasping";
+}
+
+// Walking away with the hands off the bar: no bar to track.
+bool barOutOfSight(const std::string& state) {
+  return state == "walking_to_object" || state == "picking_up" || state == "returning";
+}
+
 }  // namespace
 
 EscortPerceptionOptions EscortPerceptionOptions::fromConfig(const Config& c) {
@@ -49,6 +62,8 @@ EscortPerceptionOptions EscortPerceptionOptions::fromConfig(const Config& c) {
   o.bar_prior = {c.getDouble("escort.bar_prior_x"), c.getDouble("escort.bar_prior_y"), 0.0};
   o.bar_prior_sigma_xy = c.getDouble("escort.bar_prior_sigma_xy");
   o.bar_prior_sigma_yaw = c.getDouble("escort.bar_prior_sigma_yaw");
+  o.bar_search_sigma_xy = c.getDouble("escort.bar_search_sigma_xy");
+  o.bar_search_sigma_yaw = c.getDouble("escort.bar_search_sigma_yaw");
   o.bar_restart_frames = static_cast<int>(c.getInt("escort.bar_restart_frames"));
   o.bar_every_frames = static_cast<int>(c.getInt("escort.bar_every_frames"));
   o.face_confirm_frames = static_cast<int>(c.getInt("escort.face_confirm_frames"));
@@ -73,6 +88,8 @@ Status EscortPerceptionStage::connect(StageContext& context) {
   face_threshold_ = face_options.found_weight_sum;
   face_ = std::make_unique<FaceParticleFilter>(face_options, context.rng().fork("face"));
   gestures_ = std::make_unique<GestureRecognizer>(GestureOptions::fromConfig(config));
+  objects_ = std::make_unique<FloorObjectDetector>(FloorObjectOptions::fromConfig(config));
+  behavior_in_ = context.input(topics::kBehaviorState, 16);
   // Latest values only: a frame that is not processed in time is skipped.
   color_in_ = context.input(topics::kCameraColor, 1);
   depth_in_ = context.input(topics::kCameraDepth, 1);
@@ -89,7 +106,25 @@ void EscortPerceptionStage::applyConfig(const Config& config) {
   }
 }
 
+void EscortPerceptionStage::resetBarFilter() {
+  // Back from a walk the chair is near, not where the hands hold it.
+  const bool searching = behavior_state_ == "recognising_bar";
+  bar_->reset(options_.bar_prior,
+              searching ? options_.bar_search_sigma_xy : options_.bar_prior_sigma_xy,
+              searching ? options_.bar_search_sigma_yaw : options_.bar_prior_sigma_yaw);
+  bar_unconverged_ = 0;
+}
+
+void EscortPerceptionStage::followBehavior() {
+  for (const auto& state : behavior_in_->drain()) {
+    if (state->behavior != "escort" || state->state == behavior_state_) continue;
+    behavior_state_ = state->state;
+    if (behavior_state_ == "recognising_bar") resetBarFilter();
+  }
+}
+
 void EscortPerceptionStage::update(Stamp now) {
+  followBehavior();
   if (auto color = color_in_->takeLatest()) color_ = std::move(color);
   if (auto depth = depth_in_->takeLatest()) depth_ = std::move(depth);
   // Colour and depth of one capture share a stamp; wait for the pair.
@@ -123,12 +158,22 @@ void EscortPerceptionStage::process(Stamp now, const msg::RawImage& color,
   const msg::Header header{depth.header.stamp, frames::kBase};
   const bool publish_particles =
       frames_ % static_cast<std::uint64_t>(options_.particles_every_frames) == 0;
-  publishObstacle(header, obstacle_->update(images.depth_mm, *geometry_));
-  if (frames_ % static_cast<std::uint64_t>(options_.bar_every_frames) == 0) {
+  // The corridor is the chair's: without the chair in front it means nothing.
+  if (!awayFromUser(behavior_state_)) {
+    publishObstacle(header, obstacle_->update(images.depth_mm, *geometry_));
+  }
+  // Coming back to the chair the robot stands still until it finds the bar:
+  // every frame then, so the estimate settles sooner.
+  const bool recognising = behavior_state_ == "recognising_bar";
+  if (!barOutOfSight(behavior_state_) &&
+      (recognising || frames_ % static_cast<std::uint64_t>(options_.bar_every_frames) == 0)) {
     runBarFilter(header, images, publish_particles);
   }
-  runFaceFilter(now, header, images, publish_particles);
-  runGestures(now, header, images);
+  if (!awayFromUser(behavior_state_)) {
+    runFaceFilter(now, header, images, publish_particles);
+    runGestures(now, header, images);
+  }
+  if (behavior_state_ == "walking_to_object") runObjects(header, images);
   ++frames_;
 }
 
@@ -174,10 +219,16 @@ void EscortPerceptionStage::runBarFilter(const msg::Header& header, const RgbdIm
   }
   // A filter that lost the bar (or never found it) starts again from the prior.
   bar_unconverged_ = estimate.converged ? 0 : bar_unconverged_ + 1;
-  if (bar_unconverged_ >= options_.bar_restart_frames) {
-    bar_->reset(options_.bar_prior, options_.bar_prior_sigma_xy, options_.bar_prior_sigma_yaw);
-    bar_unconverged_ = 0;
-  }
+  if (bar_unconverged_ >= options_.bar_restart_frames) resetBarFilter();
+}
+
+void EscortPerceptionStage::runObjects(const msg::Header& header, const RgbdImages& images) {
+  msg::DetectedObjects out;
+  out.header = header;
+  int candidates = 0;
+  out.objects = objects_->detect(images.depth_mm, *geometry_, &candidates);
+  out.candidate_points = static_cast<std::uint32_t>(candidates);
+  bus_->publish(topics::kObjects, std::move(out));
 }
 
 void EscortPerceptionStage::runFaceFilter(Stamp now, const msg::Header& header,
@@ -208,9 +259,14 @@ void EscortPerceptionStage::runFaceFilter(Stamp now, const msg::Header& header,
     bus_->publish(topics::kFaceParticles, std::move(set));
   }
   if (look_back_sent_ && face_absent_ >= options_.gesture_release_frames) look_back_sent_ = false;
-  if (looking_back && !look_back_sent_ && options_.look_back_is_go_backward) {
+  // One look back is one instruction. Holding an object for the user it
+  // means "give it to me" (the behaviour hands it over), not Go Backward.
+  if (looking_back && !look_back_sent_) {
     look_back_sent_ = true;
-    sendCommand(now, ::attendant::Command_Kind_GO_BACKWARD, "looking back");
+    const bool handing_over = behavior_state_ == "waiting_for_face";
+    if (options_.look_back_is_go_backward && !handing_over) {
+      sendCommand(now, ::attendant::Command_Kind_GO_BACKWARD, "looking back");
+    }
   }
 }
 

@@ -3,7 +3,14 @@
 // the gesture recognizer on every registered colour + depth frame of the
 // humanoid's head camera and publishes
 //   /perception/obstacle, /perception/wheelchair (+ /particles),
-//   /perception/face (+ /particles), /perception/gesture.
+//   /perception/face (+ /particles), /perception/gesture, and while the
+//   robot walks to fetch something /perception/objects.
+// What runs follows the escort behaviour (/behavior/state): the grip-bar
+// filter while the hands are on the bar and when coming back to it (started
+// afresh, wider, on arrival); the obstacle check, the face filter and
+// gestures only while the robot holds the chair (the corridor is the chair's,
+// the seated user is in view); the floor object detector while walking to
+// the object.
 // Recognised gestures are instructions: each new one is published on
 // /command with source GESTURE (Go Forward, Turn Left, Turn Right; a raised
 // hand is an Emergency Stop; looking back is Go Backward as in the paper's
@@ -22,6 +29,7 @@
 
 #include "backend/perception/escort/bar_particle_filter.h"
 #include "backend/perception/escort/face_particle_filter.h"
+#include "backend/perception/escort/floor_object_detector.h"
 #include "backend/perception/escort/gesture_recognizer.h"
 #include "backend/perception/escort/visual_obstacle_detector.h"
 #include "backend/runtime/stage.h"
@@ -36,6 +44,8 @@ struct EscortPerceptionOptions {
   Pose2D bar_prior{0.625, 0.0, 0.0};               // the bar model frame when holding the bar
   double bar_prior_sigma_xy = 0.05;                // m
   double bar_prior_sigma_yaw = 0.08;               // rad
+  double bar_search_sigma_xy = 0.08;               // m, coming back to the chair
+  double bar_search_sigma_yaw = 0.1;               // rad
   int bar_restart_frames = 60;
   int bar_every_frames = 3;
   int face_confirm_frames = 5;
@@ -63,6 +73,10 @@ class EscortPerceptionStage final : public Stage {
   void runFaceFilter(Stamp now, const msg::Header& header, const RgbdImages& images,
                      bool publish_particles);
   void runGestures(Stamp now, const msg::Header& header, const RgbdImages& images);
+  void runObjects(const msg::Header& header, const RgbdImages& images);
+  // Follows the behaviour's state; restarts the bar filter on arrival at the chair.
+  void followBehavior();
+  void resetBarFilter();
   void sendCommand(Stamp now, msg::CommandKind kind, const std::string& why);
 
   Bus* bus_ = nullptr;
@@ -72,10 +86,13 @@ class EscortPerceptionStage final : public Stage {
   std::unique_ptr<BarParticleFilter> bar_;
   std::unique_ptr<FaceParticleFilter> face_;
   std::unique_ptr<GestureRecognizer> gestures_;
+  std::unique_ptr<FloorObjectDetector> objects_;
   std::optional<RgbdGeometry> geometry_;
 
   MailboxHandle<msg::RawImage> color_in_;
   MailboxHandle<msg::RawImage> depth_in_;
+  MailboxHandle<msg::BehaviorState> behavior_in_;
+  std::string behavior_state_;  // the escort's state name; empty before the first
   std::shared_ptr<const msg::RawImage> color_;
   std::shared_ptr<const msg::RawImage> depth_;
   Stamp last_processed_ = Stamp::fromNanoseconds(-1);

@@ -192,7 +192,7 @@ TEST(BackendCliTest, EscortSummaryScoresTheScriptedGestures) {
   for (const char* key :
        {"gestures_scripted_count", "gestures_recognised_count", "gesture_accuracy_frac",
         "gesture_latency_max_s", "spurious_gesture_commands_count", "obstacle_stops_count",
-        "collision_stops_count"}) {
+        "collision_stops_count", "obstacle_contacts_count", "objects_handed_over_count"}) {
     ASSERT_TRUE(m.contains(key)) << key << " missing in " << m.dump();
   }
   EXPECT_EQ(m["gestures_scripted_count"].get<double>(), 2.0);

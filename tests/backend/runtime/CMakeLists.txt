@@ -6,5 +6,6 @@ attendant_test(test_runtime
     latency_stats_test.cpp
     pipeline_test.cpp
     backend_test.cpp
+    backend_restart_test.cpp
   DEPENDS attendant_runtime
   LABELS backend)

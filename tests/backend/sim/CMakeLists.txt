@@ -7,6 +7,7 @@ attendant_test(test_sim
     world_test.cpp
     person_motion_test.cpp
     robot_body_test.cpp
+    arm_model_test.cpp
     simulator_test.cpp
     camera_rig_test.cpp
     face_texture_test.cpp

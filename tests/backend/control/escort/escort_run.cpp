@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "backend/msgs/manipulation_topics.h"
 #include "backend/sim/simulator.h"
 
 namespace attendant::testing {
@@ -42,7 +43,18 @@ Run runEscortScenario(const sim::Scenario& scenario, double until) {
     const Pose2D p = toPose2D(m->robot);
     run.truth.push_back({m->header.stamp.toSeconds(), p.x, p.y, p.yaw});
     run.contacts = m->contacts;
+    msg::GroundTruth truth = *m;
+    truth.people.clear();
+    run.truth_messages.push_back(std::move(truth));
   }));
+  subs.push_back(
+      backend.subscribe(topics::kWheelchair, [&](const auto& m) { run.bars.push_back(*m); }));
+  subs.push_back(
+      backend.subscribe(topics::kArmState, [&](const auto& m) { run.arm_states.push_back(*m); }));
+  subs.push_back(backend.subscribe(topics::kArmCommand,
+                                   [&](const auto& m) { run.arm_commands.push_back(*m); }));
+  subs.push_back(
+      backend.subscribe(topics::kObjects, [&](const auto& m) { run.objects.push_back(*m); }));
   backend.runUntil(Stamp::fromSeconds(until));
   run.latencies = backend.stageLatencies();
   return run;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/msgs/manipulation_msgs.h"
 #include "backend/runtime/backend.h"
 #include "backend/sim/scenario.h"
 
@@ -26,6 +27,11 @@ struct Run {
   std::vector<msg::StageLatency> latencies;
   std::vector<msg::FaceEstimate> faces;
   std::vector<msg::AttitudeMonitor> outliers;  // attitude samples that raised an outlier
+  std::vector<msg::WheelchairEstimate> bars;
+  std::vector<msg::GroundTruth> truth_messages;  // people left out
+  std::vector<msg::ArmState> arm_states;
+  std::vector<msg::ArmCommand> arm_commands;
+  std::vector<msg::DetectedObjects> objects;
 
   // First time at or after `from` that a confirmed gesture of `kind` was published.
   double firstGesture(msg::GestureKind kind, double from) const {
@@ -34,6 +40,14 @@ struct Run {
       if (t >= from && g.kind == kind) return t;
     }
     return -1.0;
+  }
+  // The newest ground truth at or before t.
+  const msg::GroundTruth& truthAt(double t) const {
+    const msg::GroundTruth* best = &truth_messages.front();
+    for (const auto& m : truth_messages) {
+      if (m.header.stamp.toSeconds() <= t + 1e-9) best = &m;
+    }
+    return *best;
   }
   Pose poseAt(double t) const {
     Pose best = truth.front();

@@ -22,6 +22,10 @@ TEST(EscortStateGraph, HasTheCommandAndEventEdgesOfTheMachine) {
   EXPECT_TRUE(has(graph, "pushing_forward", "suspended", "obstacle_ahead"));
   EXPECT_TRUE(has(graph, "recognising_bar", "grasping", "bar_recognised"));
   EXPECT_TRUE(has(graph, "walking_to_object", "picking_up", "arrived_at_object"));
+  EXPECT_TRUE(has(graph, "waiting_for_instruction", "waiting_for_pointing", "LEAVE_WHEELCHAIR"));
+  EXPECT_TRUE(has(graph, "waiting_for_pointing", "walking_to_object", "TURN_RIGHT"));
+  EXPECT_TRUE(has(graph, "recognising_bar", "returning", "bar_misaligned"));
+  EXPECT_TRUE(has(graph, "grasping", "recognising_bar", "grasp_failed"));
   // A refused command is no edge: pushing backward cannot leave the chair.
   EXPECT_FALSE(has(graph, "pushing_backward", "walking_to_object", "LEAVE_WHEELCHAIR"));
 }

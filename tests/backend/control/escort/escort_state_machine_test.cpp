@@ -62,6 +62,8 @@ TEST(EscortStateMachineTest, RefusesWithAReason) {
 TEST(EscortStateMachineTest, StopsAreAlwaysAccepted) {
   EscortStateMachine machine;
   ASSERT_TRUE(machine.handleCommand(kLeave).accepted);
+  EXPECT_TRUE(machine.holdingBar());  // still at the bar until the user points
+  ASSERT_TRUE(machine.handleCommand(kRight).accepted);
   EXPECT_FALSE(machine.holdingBar());
   EXPECT_TRUE(machine.handleCommand(kEmergency).accepted);
   EXPECT_EQ(machine.state(), EscortState::kSuspended);
@@ -74,10 +76,23 @@ TEST(EscortStateMachineTest, StopsAreAlwaysAccepted) {
 TEST(EscortStateMachineTest, ExperimentVIAPickAndHandOver) {
   EscortStateMachine machine;
   ASSERT_TRUE(machine.handleCommand(kLeave).accepted);
+  EXPECT_EQ(machine.state(), EscortState::kWaitingForPointing);
+  // While waiting for the pointing, a pointing direction is the answer, not a turn.
+  ASSERT_TRUE(machine.handleCommand(kRight).accepted);
+  EXPECT_EQ(machine.state(), EscortState::kWalkingToObject);
+  EXPECT_EQ(machine.reason(), "pointed TURN_RIGHT");
   EXPECT_FALSE(machine.handleEvent(EscortEvent::kGrasped));  // not in this state
   ASSERT_TRUE(machine.handleEvent(EscortEvent::kArrivedAtObject));
   ASSERT_TRUE(machine.handleEvent(EscortEvent::kObjectPicked));
   ASSERT_TRUE(machine.handleEvent(EscortEvent::kArrivedAtChair));
+  EXPECT_EQ(machine.state(), EscortState::kRecognisingBar);
+  // Found, but out of the hands' reach: step up to it and look again.
+  ASSERT_TRUE(machine.handleEvent(EscortEvent::kBarMisaligned));
+  EXPECT_EQ(machine.state(), EscortState::kReturning);
+  ASSERT_TRUE(machine.handleEvent(EscortEvent::kArrivedAtChair));
+  ASSERT_TRUE(machine.handleEvent(EscortEvent::kBarRecognised));
+  // A missed grasp looks at the bar again.
+  ASSERT_TRUE(machine.handleEvent(EscortEvent::kGraspFailed));
   EXPECT_EQ(machine.state(), EscortState::kRecognisingBar);
   ASSERT_TRUE(machine.handleEvent(EscortEvent::kBarRecognised));
   auto grasped = machine.handleEvent(EscortEvent::kGrasped);
@@ -89,6 +104,34 @@ TEST(EscortStateMachineTest, ExperimentVIAPickAndHandOver) {
   EXPECT_EQ(handed->speech, "Here you are.");
   EXPECT_EQ(machine.state(), EscortState::kWaiting);
   EXPECT_TRUE(machine.handleCommand(kLeave).accepted);  // free hands again
+}
+
+TEST(EscortStateMachineTest, FetchingCanBeCancelledOrFailWithAReason) {
+  EscortStateMachine machine;
+  ASSERT_TRUE(machine.handleCommand(kLeave).accepted);
+  // Nothing pointed at yet: Return cancels, the hands never left the bar.
+  ASSERT_TRUE(machine.handleCommand(::attendant::Command_Kind_RETURN_TO_WHEELCHAIR).accepted);
+  EXPECT_EQ(machine.state(), EscortState::kWaiting);
+  EXPECT_EQ(machine.reason(), "fetch cancelled");
+
+  ASSERT_TRUE(machine.handleCommand(kLeave).accepted);
+  ASSERT_TRUE(machine.handleCommand(kForward).accepted);
+  auto lost = machine.handleEvent(EscortEvent::kObjectNotFound);
+  ASSERT_TRUE(lost);
+  EXPECT_EQ(machine.state(), EscortState::kSuspended);
+  EXPECT_EQ(machine.reason(), "object not found");
+  EXPECT_FALSE(machine.handleCommand(kForward).accepted);  // away: no pushing
+  ASSERT_TRUE(machine.handleCommand(::attendant::Command_Kind_RETURN_TO_WHEELCHAIR).accepted);
+  EXPECT_EQ(machine.state(), EscortState::kReturning);
+
+  // Three missed grasps in a row: the robot asks for help.
+  ASSERT_TRUE(machine.handleEvent(EscortEvent::kArrivedAtChair));
+  for (int attempt = 1; attempt <= kMaxGraspAttempts; ++attempt) {
+    ASSERT_TRUE(machine.handleEvent(EscortEvent::kBarRecognised));
+    ASSERT_TRUE(machine.handleEvent(EscortEvent::kGraspFailed));
+  }
+  EXPECT_EQ(machine.state(), EscortState::kSuspended);
+  EXPECT_EQ(machine.reason(), "could not grasp the grip bar");
 }
 
 TEST(EscortStateMachineTest, AllowedCommandsMatchWhatIsAccepted) {

@@ -5,6 +5,7 @@ attendant_test(test_perception_escort
     face_particle_filter_test.cpp
     gesture_recognizer_test.cpp
     visual_obstacle_detector_test.cpp
+    floor_object_detector_test.cpp
     escort_options_test.cpp
     escort_perception_stage_test.cpp
   DEPENDS attendant_perception_escort attendant_sim
