@@ -2,6 +2,7 @@ attendant_module(attendant_apps_common
   SOURCES
     run_summary.cpp
     escort_summary.cpp
+    escort_stop_metrics.cpp
     backend_app.cpp
   DEPENDS
     attendant_runtime attendant_sim attendant_io_transport attendant_io_session CLI11::CLI11

@@ -24,6 +24,7 @@ void EscortSummary::subscribe(Backend& backend, std::vector<Subscription>* subsc
         // and only where it stops the robot (walking the chair).
         if (obstacle->stop && !obstacle_stopping_ && pushing()) {
           obstacle_stops_.push_back({obstacle->header.stamp.toSeconds(), obstacle->distance});
+          stops_.onObstacleStop(obstacle->header.stamp.toSeconds());
         }
         obstacle_stopping_ = obstacle->stop;
       }));
@@ -33,6 +34,7 @@ void EscortSummary::subscribe(Backend& backend, std::vector<Subscription>* subsc
         escort_seen_ = true;
         if (attitude->outlier && !outlier_ && pushing()) {
           collision_stops_.push_back({attitude->header.stamp.toSeconds(), attitude->d});
+          stops_.onOutlier(attitude->header.stamp.toSeconds());
         }
         outlier_ = attitude->outlier;
       }));
@@ -40,6 +42,8 @@ void EscortSummary::subscribe(Backend& backend, std::vector<Subscription>* subsc
       topics::kGroundTruth, [this](const std::shared_ptr<const msg::GroundTruth>& truth) {
         std::lock_guard<std::mutex> lock(mutex_);
         truth_ = truth;
+        stops_.onTruth(truth->header.stamp.toSeconds(), truth->robot.translation().head<2>(),
+                       truth->contacts.size());
       }));
   subscriptions->push_back(backend.subscribe(
       topics::kArmCommand, [this](const std::shared_ptr<const msg::ArmCommand>& command) {
@@ -66,6 +70,7 @@ void EscortSummary::subscribe(Backend& backend, std::vector<Subscription>* subsc
           waiting_for_face_.back().to_s = t;
         }
         last_behavior_state_ = state->state;
+        stops_.onState(t, state->state, state->reason);
       }));
 }
 
@@ -146,6 +151,7 @@ void EscortSummary::addTo(const std::string& scenario_path, nlohmann::json* metr
       }
     }
     if (face_delay_max >= 0.0) m["face_found_delay_max_s"] = face_delay_max;
+    stops_.addTo(scenario.value(), &m);
     // Only instructions whose start the run reached are scored.
     const double end_s = (*document)["sim_time_s"].get<double>();
     std::vector<sim::ScriptedInstruction> reached;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/apps/escort_stop_metrics.h"
 #include "backend/msgs/manipulation_msgs.h"
 #include "backend/runtime/backend.h"
 
@@ -42,6 +43,7 @@ class EscortSummary {
   void onArmCommand(const msg::ArmCommand& command);
 
   mutable std::mutex mutex_;
+  EscortStopMetrics stops_;
   std::shared_ptr<const msg::GroundTruth> truth_;  // the newest
   std::vector<Grasp> grasps_;
   struct Interval {

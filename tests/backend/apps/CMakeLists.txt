@@ -1,7 +1,8 @@
 attendant_test(test_apps
   SOURCES
     backend_cli_test.cpp
-  DEPENDS nlohmann_json::nlohmann_json
+    escort_stop_metrics_test.cpp
+  DEPENDS attendant_apps_common nlohmann_json::nlohmann_json
   LABELS backend)
 target_compile_definitions(test_apps PRIVATE
   ATTENDANT_BACKEND_BIN="$<TARGET_FILE:attendant-backend>")
