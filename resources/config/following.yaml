@@ -119,11 +119,11 @@ following:
       doc: Forward speed per metre of distance beyond follow_distance.
     speed_feedforward:
       type: double
-      default: 0.9
+      default: 1.0
       unit: 1
       min: 0.0
       max: 1.5
-      doc: Share of the user's own speed (towards or away from the robot) added to the forward speed.
+      doc: Share of the user's own speed (towards or away from the robot) added to the forward speed. Below 1 the robot lags by (1 - share) u / distance_gain behind follow_distance while she walks at u; the stopping-distance cap (min_distance), not this share, keeps it from closing in when she stops.
     heading_gain:
       type: double
       default: 2.0
@@ -154,18 +154,32 @@ following:
       doc: Forward acceleration limit.
     max_linear_decel:
       type: double
-      default: 2.0
+      default: 1.0
       unit: m/s^2
       min: 0.05
       max: 8.0
-      doc: Braking limit (forward speed falling), larger than max_linear_accel as robots brake harder than they speed up; the laser safety stop is not bound by it.
+      doc: Braking limit (forward speed falling). Must not exceed what the base brakes at, or the stopping-distance cap (min_distance) lets the robot come closer than it can stop; the simulated base brakes at its acceleration limit (1 m/s^2 unless the scenario sets max_linear_accel). The laser safety stop is not bound by it.
     min_distance:
       type: double
       default: 1.5
       unit: m
       min: 0.3
       max: 5.0
-      doc: "Distance to the user the robot must be able to stop short of: the forward speed is capped at sqrt(u^2 + 2 max_linear_decel (d - min_distance)), u the user's speed away from the robot, d the distance to the user, so a user who stops is not run into."
+      doc: "Distance to the user the robot must be able to stop short of: the forward speed v is capped so that v reaction_time + v^2 / (2 max_linear_decel) <= d - min_distance + u^2 / (2 user_decel), u the user's speed away from the robot, d the distance to the user, so a user who stops is not run into and the robot does not end up closer than this."
+    user_decel:
+      type: double
+      default: 1.5
+      unit: m/s^2
+      min: 0.1
+      max: 10.0
+      doc: How hard the user is assumed to brake when she stops (people stop from walking within a step or two, 1.5-2.5 m/s^2; the simulated walkers brake at 1.5); with a robot that brakes softer the stopping-distance cap keeps it farther back the faster she walks.
+    reaction_time:
+      type: double
+      default: 0.3
+      unit: s
+      min: 0.0
+      max: 2.0
+      doc: Time from the user braking to the robot braking, for the stopping-distance cap (the laser track's speed, a constant-velocity Kalman filter at people.tracker.process_noise 1, lags hers by 0.3-0.4 s when she brakes).
     max_angular_accel:
       type: double
       default: 2.5
@@ -243,7 +257,14 @@ following:
       unit: m
       min: 0.0
       max: 2.0
-      doc: The search drives to the newest position the user was seen at with no laser return closer than this (the base's radius and a margin); newer positions at a wall end or door jamb, where a sliding track left them, are skipped.
+      doc: The search drives to the newest position the user was seen at with no laser return closer than this (the base's radius and a margin; the newest scan and what the laser saw stay put over the last 5 s); newer positions at a wall end or door jamb, where a sliding track left them, are skipped.
+    opening_lookahead:
+      type: double
+      default: 1.5
+      unit: m
+      min: 0.0
+      max: 5.0
+      doc: How far past the last position seen, in the direction the user was walking there, the search looks for a door she walked into (a gap of at most 2 m between laser returns on either side of her way; the returns are the newest scan and what the laser saw stay put over the last 5 s). If there is one, the drive goes on to the gap's middle and goal_tolerance through it, so that it ends in the doorway (from short of the door its jambs hide the room), and the turn starts towards the side of the room the robot could not see. 0 drives to the last position seen only.
     blocked_timeout:
       type: double
       default: 2.0

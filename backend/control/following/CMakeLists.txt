@@ -4,6 +4,7 @@ attendant_module(attendant_control_following
     follow_state_graph.cpp
     user_identity.cpp
     follow_controller.cpp
+    recent_obstacles.cpp
     following_stage.cpp
     follow_metrics.cpp
   DEPENDS

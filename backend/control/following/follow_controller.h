@@ -9,15 +9,20 @@
 // share of the user's own speed, zero when closer (stop and wait), reduced
 // when the target is off to the side, and limited in speed, acceleration
 // and braking. While following, the speed is also capped so the robot can
-// always brake to stand min_distance short of a user who brakes as hard:
-// v <= sqrt(u^2 + 2 max_linear_decel (d - min_distance)), u the user's speed
-// away from the robot, d the straight-line distance. A laser check of the corridor ahead slows down
-// and stops before walls and people, whatever the command.
+// always brake to stand min_distance short of a user who brakes: after
+// reacting for reaction_time and braking at max_linear_decel, the robot
+// must stop within d - min_distance plus the user's braking distance
+// u^2 / (2 user_decel), u the user's speed away from the robot, d the
+// straight-line distance; so the faster she walks the farther back the
+// robot follows when it brakes softer than she does. A laser check of the
+// corridor ahead slows down and stops before walls and people, whatever
+// the command.
 #pragma once
 
 #include <deque>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,13 +35,15 @@ namespace attendant::control {
 struct FollowControllerOptions {
   double follow_distance = 1.8;      // m
   double distance_gain = 1.0;        // 1/s
-  double speed_feedforward = 0.9;    // 1
+  double speed_feedforward = 1.0;    // 1
   double heading_gain = 2.0;         // 1/s
   double max_linear = 1.1;           // m/s
   double max_angular = 1.4;          // rad/s
   double max_linear_accel = 0.9;     // m/s^2
-  double max_linear_decel = 2.0;     // m/s^2, braking (the safety stop is not bound by it)
+  double max_linear_decel = 1.0;     // m/s^2, braking (the safety stop is not bound by it)
   double min_distance = 1.5;         // m, the stopping-distance cap keeps the robot this far
+  double user_decel = 1.5;           // m/s^2, how hard the user may brake (stopping-distance cap)
+  double reaction_time = 0.3;        // s, from the user braking to the robot braking
   double max_angular_accel = 2.5;    // rad/s^2
   double stop_distance = 0.45;       // m
   double slow_distance = 1.0;        // m
@@ -62,6 +69,12 @@ struct FollowOutput {
   double speed_cap = std::numeric_limits<double>::infinity();  // m/s, stopping-distance cap
 };
 
+// A door or gap between obstacles (odom).
+struct TrailOpening {
+  Eigen::Vector2d middle = Eigen::Vector2d::Zero();    // m
+  Eigen::Vector2d through = Eigen::Vector2d::UnitX();  // unit, across the gap, the user's way
+};
+
 // Not thread-safe.
 class FollowController {
  public:
@@ -69,16 +82,34 @@ class FollowController {
 
   // A new position of the user (odom).
   void addUserPosition(const Eigen::Vector2d& position);
-  void clearTrail() { trail_.clear(); }
+  void clearTrail() {
+    trail_.clear();
+    passed_.clear();
+  }
   bool hasTrail() const { return !trail_.empty(); }
   const Eigen::Vector2d& lastTrailPoint() const { return trail_.back(); }
-  // Drops trail points from the newest end while a laser return (`scan`,
-  // taken at `robot`, odom) is within `clearance` of them (m), keeping at
-  // least one: a track that slid onto a wall end or a door jamb as the user
-  // went out of sight leaves positions in or at the wall that the base
-  // cannot reach. Returns how many were dropped.
-  std::size_t trimTrailToClearance(const Pose2D& robot, const msg::LaserScan* scan,
-                                   double clearance);
+  // Drops trail points from the newest end while one of `obstacles` (laser
+  // returns, odom) is within `clearance` of them (m), keeping at least one:
+  // a track that slid onto a wall end or a door jamb as the user went out
+  // of sight leaves positions in or at the wall that the base cannot
+  // reach. Returns how many were dropped.
+  std::size_t trimTrailToClearance(const std::vector<Eigen::Vector2d>& obstacles, double clearance);
+  // The direction the user walked in at the trail's end: from the newest
+  // of her positions at least `span` (m) before the end (also from the part
+  // of the trail the robot has driven past), to the end (unit, odom);
+  // nullopt when there is no such position.
+  std::optional<Eigen::Vector2d> trailHeading(double span) const;
+  // When the user was walking towards a door as she was lost (within
+  // `lookahead` (m) ahead of the trail's end along trailHeading(span), the
+  // `obstacles` (laser returns, odom) leave a gap across her way at most 2
+  // m wide that the trail's end is not in yet), prolongs the trail straight
+  // to the gap's middle and on through it by `beyond` (m), as far as every
+  // point keeps `clearance` (m) from the obstacles, and returns the gap;
+  // else (also when the way to the gap is not clear) leaves the trail and
+  // returns nullopt.
+  std::optional<TrailOpening> extendTrailThroughOpening(
+      const std::vector<Eigen::Vector2d>& obstacles, double lookahead, double span,
+      double clearance, double beyond);
 
   // Follows the trail to its end. `keep_distance` = follow_distance when
   // following the user, ~0 when driving to a goal. `user_speed` along the
@@ -100,9 +131,16 @@ class FollowController {
 
  private:
   VelocityCommand limit(VelocityCommand wanted, double dt);
+  // The highest speed (m/s) at which the robot still stops `margin` (m) on
+  // from here, the user ahead walking away at `user_speed` (m/s) and then
+  // braking (see the class comment).
+  double stoppingSpeedCap(double margin, double user_speed) const;
+  // Keeps a trail point the robot has driven past (for trailHeading).
+  void pass(const Eigen::Vector2d& point);
 
   FollowControllerOptions options_;
   std::deque<Eigen::Vector2d> trail_;
+  std::deque<Eigen::Vector2d> passed_;  // the newest trail points behind the robot, oldest first
   VelocityCommand last_;
 };
 

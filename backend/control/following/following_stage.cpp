@@ -7,6 +7,9 @@ namespace {
 
 // Safety scale (1) below which the search's drive counts as blocked.
 constexpr double kBlockedSafetyScale = 0.1;
+// m of trail over which the user's heading is measured when she is lost: a
+// stride or two, so the track's sway from leg to leg averages out.
+constexpr double kTrailHeadingSpan = 0.5;
 
 }  // namespace
 
@@ -22,6 +25,7 @@ FollowingOptions FollowingOptions::fromConfig(const Config& config) {
   o.goal_tolerance = config.getDouble("following.search.goal_tolerance");
   o.search_turn_rate = config.getDouble("following.search.turn_rate");
   o.goal_clearance = config.getDouble("following.search.goal_clearance");
+  o.opening_lookahead = config.getDouble("following.search.opening_lookahead");
   return o;
 }
 
@@ -76,9 +80,27 @@ void FollowingStage::onEnter(const FollowTransition& transition) {
     turned_ = 0.0;
     drive_blocked_ = false;
     // Drive to the newest position seen that the base fits at, not into the
-    // wall end a sliding track left behind.
+    // wall end a sliding track left behind. If she was walking into a door
+    // there, on into the doorway: the drive ends goal_tolerance short of
+    // its goal, and short of the door its jambs hide the room she went into.
+    turn_hint_ = 0;
     if (controller_.hasTrail() && has_odometry_) {
-      controller_.trimTrailToClearance(robot_, latest_scan_.get(), options_.goal_clearance);
+      std::vector<Eigen::Vector2d> obstacles = obstacles_.points();
+      if (latest_scan_) {
+        const auto newest = scanReturnsInOdom(robot_, *latest_scan_);
+        obstacles.insert(obstacles.end(), newest.begin(), newest.end());
+      }
+      controller_.trimTrailToClearance(obstacles, options_.goal_clearance);
+      const auto door = controller_.extendTrailThroughOpening(
+          obstacles, options_.opening_lookahead, kTrailHeadingSpan, options_.goal_clearance,
+          options_.goal_tolerance);
+      if (door) {
+        // She is in the part of the room the robot could not see from here
+        // through the door: behind the wall on the robot's side of it.
+        const Eigen::Vector2d from_door = robot_.position() - door->middle;
+        const double side = door->through.x() * from_door.y() - door->through.y() * from_door.x();
+        turn_hint_ = side >= 0.0 ? 1 : -1;
+      }
       last_seen_ = controller_.lastTrailPoint();
     }
     last_phase_ = SearchPhase::kDrive;
@@ -116,6 +138,7 @@ void FollowingStage::update(Stamp now) {
     latest_scan_ = scan;
     latest_sensor_ = scan->header.stamp;
     perceived = true;
+    if (has_odometry_) obstacles_.add(scan->header.stamp, robot_, *scan);
   }
   // People and fusion arrive in stamp order within each topic; tracks first
   // so a fusion result's track ids refer to live tracks.
@@ -161,11 +184,14 @@ void FollowingStage::update(Stamp now) {
   if (machine_.searchPhase() != last_phase_) {
     if (machine_.searchPhase() == SearchPhase::kTurn) {
       turned_ = 0.0;
-      // Turn towards where the user went: the side of the trail's last step.
+      // Turn first towards the part of the room behind a door that the robot
+      // could not see (searching in a doorway); else towards the side of the
+      // trail's end (where the user went).
       const Eigen::Vector2d target =
           controller_.hasTrail() ? controller_.lastTrailPoint() : robot_.position();
       const Eigen::Vector2d local = robot_.inverse().transformPoint(target);
-      turn_direction_ = local.y() >= 0.0 ? 1.0 : -1.0;
+      turn_direction_ =
+          turn_hint_ != 0 ? static_cast<double>(turn_hint_) : (local.y() >= 0.0 ? 1.0 : -1.0);
     }
     last_phase_ = machine_.searchPhase();
   }

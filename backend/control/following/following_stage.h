@@ -10,6 +10,7 @@
 
 #include "backend/control/following/follow_controller.h"
 #include "backend/control/following/follow_state_machine.h"
+#include "backend/control/following/recent_obstacles.h"
 #include "backend/control/following/user_identity.h"
 #include "backend/runtime/stage.h"
 
@@ -19,9 +20,10 @@ struct FollowingOptions {
   FollowControllerOptions controller;
   FollowSearchOptions search;
   UserIdentityOptions identity;
-  double goal_tolerance = 0.6;    // m
-  double search_turn_rate = 0.7;  // rad/s
-  double goal_clearance = 0.35;   // m, laser returns at least this far from the search goal
+  double goal_tolerance = 0.6;     // m
+  double search_turn_rate = 0.7;   // rad/s
+  double goal_clearance = 0.35;    // m, laser returns at least this far from the search goal
+  double opening_lookahead = 1.5;  // m, a door the user walked into is looked for this far ahead
 
   static FollowingOptions fromConfig(const Config& config);
 };
@@ -55,6 +57,7 @@ class FollowingStage final : public Stage {
   MailboxHandle<msg::Odometry> odometry_;
   MailboxHandle<msg::LaserScan> scan_;
   std::shared_ptr<const msg::LaserScan> latest_scan_;
+  RecentObstacles obstacles_;  // what the laser saw stay put, for the search
   Pose2D robot_;
   bool has_odometry_ = false;
   std::optional<Eigen::Vector2d> last_seen_;
@@ -62,6 +65,7 @@ class FollowingStage final : public Stage {
   double turned_ = 0.0;
   bool drive_blocked_ = false;  // the last search drive step was stopped by the safety check
   double turn_direction_ = 1.0;
+  int turn_hint_ = 0;  // searching in a doorway: the way to turn first (+1 left, -1 right, 0 none)
   SearchPhase last_phase_ = SearchPhase::kNone;
   std::optional<Stamp> last_update_;
   Stamp since_;

@@ -5,12 +5,18 @@
 // track dies or the skeleton on it is clearly rejected max_rejects frames in
 // a row (someone else took over the track). While a live track carries the
 // id, no other track can take it; a newly seen skeleton must pass
-// recognition again before its track can.
+// recognition again before its track can. The one exception: while
+// another person's skeleton is rejected on the user's track, the skeleton
+// last recognised there, recognised min_accepts times within accept_window
+// on another track, takes the id to that track (the laser tracks of two
+// people swapped as they brushed past each other; the camera's body ids
+// kept them apart).
 #pragma once
 
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 
 #include "backend/core/config/config.h"
 #include "backend/msgs/following_msgs.h"
@@ -48,6 +54,8 @@ class UserIdentity {
   msg::PeopleTracks tracks_;
   std::uint32_t user_track_ = 0;
   std::uint32_t last_user_track_ = 0;
+  std::uint32_t user_body_ = 0;  // skeleton body id last recognised on the user's track
+  std::optional<double> other_on_user_track_;  // s, last rejection of another body on it
   int rejects_ = 0;
   int switches_ = 0;
   std::map<std::uint32_t, std::deque<double>> accepts_;  // body id -> accept times, s

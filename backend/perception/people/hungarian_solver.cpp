@@ -81,4 +81,31 @@ double HungarianSolver::solve(const Eigen::MatrixXd& cost, std::vector<int>* row
   return total;
 }
 
+double HungarianSolver::solveWithMisses(const Eigen::MatrixXd& cost,
+                                        const Eigen::VectorXd& miss_cost,
+                                        std::vector<int>* row_to_col) {
+  const int rows = static_cast<int>(cost.rows());
+  const int cols = static_cast<int>(cost.cols());
+  row_to_col->assign(rows, -1);
+  if (rows == 0) return 0.0;
+  // One "miss" column per row, to the right of the real ones: row i's own
+  // costs miss_cost(i); the others cost more than any miss, so an optimum
+  // never uses them (giving each of those rows its own miss instead is
+  // cheaper). With rows <= cols + rows the problem is always wide.
+  const double never = miss_cost.maxCoeff() + 1.0;
+  cost_.resize(rows, cols + rows);
+  cost_.leftCols(cols) = cost;
+  cost_.rightCols(rows).setConstant(never);
+  cost_.rightCols(rows).diagonal() = miss_cost;
+  solveWide(rows, cols + rows);
+  double total = 0.0;
+  for (int col = 1; col <= cols + rows; ++col) {
+    const int row = col_row_[col];
+    if (row == 0) continue;
+    total += cost_(row - 1, col - 1);
+    if (col <= cols) (*row_to_col)[row - 1] = col - 1;
+  }
+  return total;
+}
+
 }  // namespace attendant::perception

@@ -20,6 +20,15 @@ class HungarianSolver {
   // (*row_to_col)[i] is row i's column, or -1 if row i is unassigned (only when
   // rows > cols). Returns the total cost. Precondition: all costs finite.
   double solve(const Eigen::MatrixXd& cost, std::vector<int>* row_to_col);
+  // Gated assignment: like solve(), but row i may also stay unassigned at
+  // miss_cost(i) (one entry per row), and any number of rows may. Minimises
+  // the summed cost of the pairs made plus the misses of the rows left out,
+  // so no row is handed a poor column just so that another row can take a
+  // good one, which a full matching (solve() with a large cost on gated-out
+  // pairs) does: it first maximises the number of pairs. (*row_to_col)[i] is
+  // -1 for a row left out. Returns the total. Precondition: all costs finite.
+  double solveWithMisses(const Eigen::MatrixXd& cost, const Eigen::VectorXd& miss_cost,
+                         std::vector<int>* row_to_col);
 
  private:
   // The n <= m case on cost_ (rows x cols); fills col_row_.

@@ -71,13 +71,23 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
     const bool gated = d_sq <= options_.gate_mahalanobis_sq && nu.squaredNorm() <= max_dist_sq;
     return gated ? d_sq + std::log(s.determinant()) : kInfeasible;
   };
+  // Cost of a track going without a detection this step: that of one on the
+  // edge of its gate, so a lone gated pair is always made, and a track is
+  // left to coast rather than given a far detection so that another track
+  // can take its near one.
+  auto missCost = [&](const PersonTrack& track) {
+    return options_.gate_mahalanobis_sq +
+           std::log(track.filter.innovationCovariance(r).determinant());
+  };
 
   if (n_tracks > 0 && n_dets > 0) {
     cost_.resize(n_tracks, n_dets);
+    miss_.resize(n_tracks);
     for (int i = 0; i < n_tracks; ++i) {
       for (int j = 0; j < n_dets; ++j) cost_(i, j) = pairCost(tracks_[i], detections[j]);
+      miss_(i) = missCost(tracks_[i]);
     }
-    solver_.solve(cost_, &assignment_);
+    solver_.solveWithMisses(cost_, miss_, &assignment_);
     for (int i = 0; i < n_tracks; ++i) {
       const int j = assignment_[i];
       if (j < 0 || cost_(i, j) >= kInfeasible) continue;
@@ -110,12 +120,14 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
     const int rows = static_cast<int>(weak_tracks_.size());
     const int cols = static_cast<int>(weak_dets_.size());
     cost_.resize(rows, cols);
+    miss_.resize(rows);
     for (int a = 0; a < rows; ++a) {
       for (int b = 0; b < cols; ++b) {
         cost_(a, b) = pairCost(tracks_[weak_tracks_[a]], weak_detections[weak_dets_[b]]);
       }
+      miss_(a) = missCost(tracks_[weak_tracks_[a]]);
     }
-    solver_.solve(cost_, &assignment_);
+    solver_.solveWithMisses(cost_, miss_, &assignment_);
     for (int a = 0; a < rows; ++a) {
       const int b = assignment_[a];
       if (b < 0 || cost_(a, b) >= kInfeasible) continue;

@@ -5,7 +5,13 @@
 // Mahalanobis distance and by Euclidean distance; assign with global nearest
 // neighbour (Hungarian method on d^2 + ln det S, the negative log-likelihood
 // up to a constant, so uncertain coasting tracks do not steal detections from
-// well-localised ones); update assigned tracks; let the others coast. An
+// well-localised ones), where a track may also go without a detection at the
+// cost of one on the edge of its gate (gate + ln det S): a full matching
+// would instead maximise the number of pairs and push a track onto a far
+// detection so that another track can take its near one (the user standing
+// by a wall, her track pushed onto the wall 0.5 m away so that a new track
+// on a door jamb could take her legs); update assigned tracks; let the
+// others coast. An
 // unassigned detection starts a tentative track, confirmed after
 // confirm_hits associations; tentative tracks die after missing for
 // tentative_max_coast, confirmed ones after confirmed_max_coast, so a person
@@ -112,6 +118,7 @@ class PeopleTracker {
   Stamp last_stamp_;
   HungarianSolver solver_;
   Eigen::MatrixXd cost_;
+  Eigen::VectorXd miss_;  // per track row of cost_: see the class comment
   std::vector<int> assignment_;
   std::vector<int> weak_tracks_;  // track indices taking part in the weak stage
   std::vector<int> weak_dets_;    // weak detection indices taking part in it

@@ -86,8 +86,14 @@ void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
             d <= association_distance_ ? d : kUnassigned;
       }
     }
+    // A skeleton may stay without a track at the cost of a pair at the gate
+    // (association_distance_), so the nearest pairs are made: a full
+    // matching would give a skeleton a farther track so that another
+    // skeleton could have its near one.
+    const Eigen::VectorXd miss =
+        Eigen::VectorXd::Constant(static_cast<Eigen::Index>(bodies.size()), association_distance_);
     std::vector<int> row_to_col;
-    solver_.solve(cost, &row_to_col);
+    solver_.solveWithMisses(cost, miss, &row_to_col);
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const int j = row_to_col[i];
       if (j < 0 || cost(static_cast<Eigen::Index>(i), j) >= kUnassigned) continue;

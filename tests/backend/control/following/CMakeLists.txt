@@ -3,6 +3,7 @@ attendant_test(test_control_following
     follow_state_machine_test.cpp
     follow_state_graph_test.cpp
     follow_controller_test.cpp
+    search_goal_test.cpp
   DEPENDS attendant_control_following
   LABELS backend)
 

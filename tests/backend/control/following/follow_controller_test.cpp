@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "backend/control/following/recent_obstacles.h"
 #include "backend/control/following/user_identity.h"
 
 namespace attendant::control {
@@ -67,11 +68,14 @@ TEST(FollowController, BrakesHarderThanItAccelerates) {
 }
 
 // The speed is capped so the robot can brake to stand min_distance short of
-// the user: v <= sqrt(u^2 + 2 a_brake (d - min_distance)).
+// the user; braking as hard as she does and reacting at once:
+// v <= sqrt(u^2 + 2 a_brake (d - min_distance)).
 TEST(FollowController, SpeedIsCappedByTheStoppingDistanceToTheUser) {
   FollowControllerOptions options;
   options.max_linear_accel = 100.0;  // no ramp: look at the wanted speed
   options.max_linear_decel = 2.0;
+  options.user_decel = 2.0;  // she brakes as hard as the robot, which reacts at once
+  options.reaction_time = 0.0;
   options.min_distance = 1.5;
   options.distance_gain = 10.0;  // the distance law alone would want 1.0 m/s
   FollowController standing(options);
@@ -91,16 +95,49 @@ TEST(FollowController, SpeedIsCappedByTheStoppingDistanceToTheUser) {
   EXPECT_NEAR(goal.track({}, 0.0, 0.0, nullptr, 0.1).speed_cap, std::sqrt(2.0), 1e-9);
 }
 
+// A robot that brakes softer than the user and reacts late must follow
+// farther back the faster she walks: at the cap's speed it stops exactly
+// min_distance short of her, wherever she started braking.
+TEST(FollowController, StoppingCapAllowsForSofterBrakingAndTheReactionTime) {
+  FollowControllerOptions options;
+  options.max_linear_accel = 100.0;
+  options.max_linear_decel = 1.0;
+  options.user_decel = 1.5;
+  options.reaction_time = 0.2;
+  options.min_distance = 1.5;
+  options.distance_gain = 10.0;
+  options.max_linear = 5.0;
+  for (double u : {0.0, 0.8, 1.2}) {
+    FollowController controller(options);
+    controller.addUserPosition({2.0, 0.0});
+    const double v = controller.track({}, 1.8, u, nullptr, 0.1).speed_cap;
+    // Where each stands when she brakes now: robot after t + v^2 / 2a, user
+    // after u^2 / 2b.
+    const double robot_stops = v * 0.2 + v * v / 2.0;
+    const double user_stops = 2.0 + u * u / 3.0;
+    EXPECT_NEAR(user_stops - robot_stops, 1.5, 1e-9) << "u " << u;
+  }
+  // At 1.2 m/s the robot cannot keep up closer than 1.98 m: the cap is
+  // below her speed at 1.9 m and above it at 2.1 m.
+  FollowController near;
+  near.setOptions(options);
+  near.addUserPosition({1.9, 0.0});
+  EXPECT_LT(near.track({}, 1.8, 1.2, nullptr, 0.1).speed_cap, 1.2);
+  FollowController far(options);
+  far.addUserPosition({2.1, 0.0});
+  EXPECT_GT(far.track({}, 1.8, 1.2, nullptr, 0.1).speed_cap, 1.2);
+}
+
 // The search goal must be a place the base fits at: trail points at a wall
 // (where a track slid onto the wall's end) are dropped from the newest end.
 TEST(FollowController, TrimsTrailPointsAtWallsFromTheNewestEnd) {
   FollowController controller;
   for (double x : {0.5, 1.0, 1.5, 1.8, 1.95}) controller.addUserPosition({x, 0.0});
-  const msg::LaserScan scan = wallAhead(2.0);
-  EXPECT_EQ(controller.trimTrailToClearance({}, &scan, 0.35), 2u);
+  const std::vector<Eigen::Vector2d> wall = scanReturnsInOdom({}, wallAhead(2.0));
+  EXPECT_EQ(controller.trimTrailToClearance(wall, 0.35), 2u);
   EXPECT_NEAR(controller.lastTrailPoint().x(), 1.5, 1e-9);
-  EXPECT_EQ(controller.trimTrailToClearance({}, nullptr, 0.35), 0u);
-  EXPECT_EQ(controller.trimTrailToClearance({}, &scan, 0.35), 0u);
+  EXPECT_EQ(controller.trimTrailToClearance({}, 0.35), 0u);
+  EXPECT_EQ(controller.trimTrailToClearance(wall, 0.35), 0u);
 }
 
 TEST(FollowController, FollowsTheTrailRoundACorner) {
@@ -187,6 +224,46 @@ TEST(UserIdentity, BindsAfterRepeatedAcceptsAndKeepsTheIdWithTheTrack) {
   // The track dies: the id goes with it.
   identity.onTracks(tracks({7}));
   EXPECT_EQ(identity.userTrack(), 0u);
+}
+
+// Two laser tracks swap as the user brushes past someone: her skeleton,
+// recognised on her track before, is recognised on the other track now,
+// and the id moves there at once, without waiting for the rejections of
+// the other person on her old track.
+TEST(UserIdentity, TheUsersRecognisedSkeletonTakesTheIdToTheTrackItIsOnNow) {
+  UserIdentityOptions options;
+  options.min_accepts = 3;
+  options.max_rejects = 20;
+  UserIdentity identity(options);
+  identity.onTracks(tracks({4, 7}));
+  for (int k = 0; k < 3; ++k) identity.onFusion(fusion(0.1 * k, 1, 4, 0.8, true));
+  ASSERT_EQ(identity.userTrack(), 4u);
+  // After the swap: someone else (body 2) on track 4, the user on track 7.
+  identity.onFusion(fusion(1.0, 2, 4, 0.3, false));
+  identity.onFusion(fusion(1.0, 1, 7, 0.8, true));
+  identity.onFusion(fusion(1.1, 2, 4, 0.3, false));
+  identity.onFusion(fusion(1.1, 1, 7, 0.8, true));
+  EXPECT_EQ(identity.userTrack(), 4u) << "two frames are not enough";
+  identity.onFusion(fusion(1.2, 1, 7, 0.8, true));
+  EXPECT_EQ(identity.userTrack(), 7u);
+  EXPECT_EQ(identity.switches(), 1);
+  // Another, newly seen skeleton recognised on track 4 cannot take it back.
+  for (int k = 0; k < 5; ++k) identity.onFusion(fusion(1.3 + 0.1 * k, 3, 4, 0.8, true));
+  EXPECT_EQ(identity.userTrack(), 7u);
+}
+
+// A second laser track on the user (her legs seen apart) that her skeleton
+// moves to is no swap: nobody else is on her track, the id stays.
+TEST(UserIdentity, HerSkeletonOnASecondTrackWithNobodyElseOnHersKeepsTheId) {
+  UserIdentityOptions options;
+  options.min_accepts = 3;
+  UserIdentity identity(options);
+  identity.onTracks(tracks({4, 7}));
+  for (int k = 0; k < 3; ++k) identity.onFusion(fusion(0.1 * k, 1, 4, 0.8, true));
+  ASSERT_EQ(identity.userTrack(), 4u);
+  for (int k = 0; k < 6; ++k) identity.onFusion(fusion(1.0 + 0.1 * k, 1, 7, 0.8, true));
+  EXPECT_EQ(identity.userTrack(), 4u);
+  EXPECT_EQ(identity.switches(), 0);
 }
 
 TEST(UserIdentity, ClearRejectionsOnTheUsersTrackReleaseTheId) {

@@ -96,6 +96,83 @@ TEST(HungarianSolver, EmptyAndDegenerateInputs) {
   EXPECT_EQ(assignment, (std::vector<int>{-1, 0, -1}));
 }
 
+// Minimum over every partial injective row -> column map, a row left out
+// costing its miss: each row in turn takes a free column or its miss.
+double bruteForceWithMisses(const Eigen::MatrixXd& cost, const Eigen::VectorXd& miss, int row,
+                            std::vector<char>* used) {
+  if (row == cost.rows()) return 0.0;
+  double best = miss(row) + bruteForceWithMisses(cost, miss, row + 1, used);
+  for (int col = 0; col < cost.cols(); ++col) {
+    if ((*used)[col]) continue;
+    (*used)[col] = 1;
+    best = std::min(best, cost(row, col) + bruteForceWithMisses(cost, miss, row + 1, used));
+    (*used)[col] = 0;
+  }
+  return best;
+}
+
+// The tracker's case (follow_corner seed 45): track 0 is on the user (cost
+// -6.0) with wall clutter in its gate (-0.8); track 1, a new track on a door
+// jamb, has the user in its gate (3.5) and the clutter out of it. A full
+// matching pushes track 0 onto the clutter so that track 1 can take the
+// user; with misses at each track's gate edge track 0 keeps the user.
+TEST(HungarianSolver, MissesKeepTheNearPairInsteadOfTwoFarOnes) {
+  Eigen::MatrixXd cost(2, 2);
+  cost << -6.0, -0.8,  //
+      3.5, 1e6;
+  Eigen::VectorXd miss(2);
+  miss << 3.2, 3.9;
+  HungarianSolver solver;
+  std::vector<int> assignment;
+  solver.solve(cost, &assignment);
+  EXPECT_EQ(assignment, (std::vector<int>{1, 0})) << "the full matching this guards against";
+  EXPECT_DOUBLE_EQ(solver.solveWithMisses(cost, miss, &assignment), -6.0 + 3.9);
+  EXPECT_EQ(assignment, (std::vector<int>{0, -1}));
+  // A pair cheaper than the miss is still made.
+  miss << 3.2, 4.0;
+  cost(1, 1) = 3.0;
+  solver.solveWithMisses(cost, miss, &assignment);
+  EXPECT_EQ(assignment, (std::vector<int>{0, 1}));
+}
+
+TEST(HungarianSolver, WithMissesMatchesBruteForceOnRandomMatrices) {
+  Rng rng(77);
+  HungarianSolver solver;
+  std::vector<int> assignment;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int rows = static_cast<int>(rng.uniformInt(1, 5));
+    const int cols = static_cast<int>(rng.uniformInt(0, 5));
+    Eigen::MatrixXd cost(rows, cols);
+    Eigen::VectorXd miss(rows);
+    const bool integers = trial % 2 == 0;  // ties between pairs and misses
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        cost(i, j) = integers ? static_cast<double>(rng.uniformInt(-5, 5)) : rng.uniform(-10, 10);
+      }
+      miss(i) = integers ? static_cast<double>(rng.uniformInt(-5, 5)) : rng.uniform(-10, 10);
+    }
+    const double total = solver.solveWithMisses(cost, miss, &assignment);
+    ASSERT_EQ(assignment.size(), static_cast<std::size_t>(rows));
+    std::set<int> used_cols;
+    double recomputed = 0.0;
+    for (int i = 0; i < rows; ++i) {
+      const int c = assignment[i];
+      if (c < 0) {
+        recomputed += miss(i);
+        continue;
+      }
+      ASSERT_LT(c, cols);
+      EXPECT_TRUE(used_cols.insert(c).second) << "column " << c << " used twice";
+      recomputed += cost(i, c);
+    }
+    EXPECT_NEAR(total, recomputed, 1e-9);
+    std::vector<char> used(cols, 0);
+    EXPECT_NEAR(total, bruteForceWithMisses(cost, miss, 0, &used), 1e-9)
+        << "trial " << trial << "\n"
+        << cost << "\nmiss " << miss.transpose();
+  }
+}
+
 TEST(HungarianSolver, LargerSquareMatchesAGreedyLowerBoundCheck) {
   // 60 x 60: the optimum is at most any permutation's cost and at least the
   // sum of row minima.

@@ -92,6 +92,41 @@ TEST(PeopleTracker, WeakLegsAloneKeepATrackOnlyWhileTheCameraSeesSomeoneThere) {
   EXPECT_EQ(supported.tracks().size(), 1u);
 }
 
+// follow_corner seed 45: the user stands still by a wall, seen only as weak
+// legs, with a leg-like weak return on the wall 0.5 m from her; a door jamb
+// 0.7 m away has just become a confirmed (clutter) track. The user's track
+// must keep her legs and the jamb's track coast, not the user's track take
+// the wall so that the jamb's can take her.
+TEST(PeopleTracker, TrackKeepsItsNearDetectionWhenAnotherTrackCouldOnlyHaveThat) {
+  PeopleTracker tracker;
+  const Eigen::Vector2d user(2.0, 0.0);
+  const Eigen::Vector2d jamb(1.6, 0.57);
+  const Eigen::Vector2d wall(2.45, -0.2);
+  for (int k = 0; k < 20; ++k) {
+    std::vector<Eigen::Vector2d> dets = {user};
+    if (k >= 17) dets.push_back(jamb);
+    tracker.update(at(k), dets);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  ASSERT_TRUE(tracker.tracks()[1].confirmed);
+  const PersonTrack& jamb_track = tracker.tracks()[1];
+  const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * 0.04;
+  // The situation needs the user in the jamb track's gate (else any
+  // assignment keeps her on her own track).
+  ConstantVelocityKalman predicted = jamb_track.filter;
+  predicted.predict(kDt, tracker.options().process_noise);
+  ASSERT_LT(predicted.mahalanobisSquared(user, r), tracker.options().gate_mahalanobis_sq);
+  tracker.update(at(20), {}, {user, wall});
+  const PersonTrack* user_track = find(tracker, 1);
+  ASSERT_NE(user_track, nullptr);
+  EXPECT_TRUE(user_track->weak_update);
+  EXPECT_EQ(user_track->detection_index, 0) << "the user's track took the wall clutter";
+  EXPECT_LT((user_track->position() - user).norm(), 0.1);
+  const PersonTrack* jamb_after = find(tracker, 2);
+  ASSERT_NE(jamb_after, nullptr);
+  EXPECT_TRUE(jamb_after->coasting());
+}
+
 TEST(PeopleTracker, GatingRejectsFarDetections) {
   PeopleTrackerOptions options;
   options.max_gate_distance = 1.0;
