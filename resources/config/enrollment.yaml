@@ -21,6 +21,14 @@ enrollment:
     max: 3000
     doc: Camera frames of an enrollment capture, both the simulated session (30 Hz) of a scenario's user and a live capture started with ENROLL_START.
     live: false
+  model_swap_delay:
+    type: double
+    default: 4.0
+    unit: s
+    min: 0.0
+    max: 60.0
+    doc: Source time from the last frame of an ENROLL_START capture to the moment its model replaces the one in use. Training runs on a worker meanwhile and the stage keeps recognising with the old model; if the training is not done by then the stage waits for it there, so the swap is at the same frame for the same scenario and seed on any machine. 0 swaps at the next update (the stage then waits for the whole training).
+    live: false
   face_background:
     type: string
     default: "2-3,5-6,8-10,13-14,16-17,19-21,23-24,26,28-30"

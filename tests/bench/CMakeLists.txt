@@ -16,6 +16,7 @@ add_executable(attendant_bench
   bench_slam.cpp
   bench_people.cpp
   bench_recognition.cpp
+  bench_recognition_person.cpp
   bench_session.cpp)
 target_include_directories(attendant_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(attendant_bench PRIVATE

@@ -11,6 +11,10 @@
 //  BM_BodyFeaturesSvm            improved body-size score of a 15-frame UTKinect window.
 //  BM_DressHistograms20Joints    H and S histograms of 20 5x5 patches + cosine similarity.
 //  BM_FuzzyFusion                one fuse() of three modality scores (27 Mamdani rules).
+// The whole per-person path on simulator frames, with p50/p99, is BM_RecognitionPerPerson
+// (bench_recognition_person.cpp).
+// Each also reports per-call p50 / p99 / max (counters p50_us ... or p50_ms ...; steady
+// clock around every call).
 // Data from ../shared/data (ORL, UTKinect); a benchmark whose data is missing is skipped.
 #include <benchmark/benchmark.h>
 
@@ -27,6 +31,7 @@
 #include "backend/recognition/face/face_recognizer.h"
 #include "backend/recognition/fusion/fuzzy_fusion.h"
 #include "tests/backend/recognition/face_scene.h"
+#include "tests/bench/bench_percentiles.h"
 
 namespace {
 
@@ -110,10 +115,14 @@ void BM_FaceDetectHeadRegion(benchmark::State& state) {
         [&] { benchmark::DoNotOptimize(detector->detectNearHead(s.image, s.head)); }, 5);
   }
   std::size_t i = 0;
+  attendant::bench::CallTimes calls("ms");
   for (auto _ : state) {
-    benchmark::DoNotOptimize(detector->detectNearHead(scenes[i].image, scenes[i].head));
+    calls.time([&] {
+      benchmark::DoNotOptimize(detector->detectNearHead(scenes[i].image, scenes[i].head));
+    });
     i = (i + 1) % scenes.size();
   }
+  calls.report(state);
   state.counters["speedup"] = t_full / t_head;
   state.counters["recall"] = found_full > 0 ? static_cast<double>(found_both) / found_full : 0.0;
   state.counters["full_frame_found"] = found_full;
@@ -126,10 +135,12 @@ void BM_FaceDetectHeadRegion_Peer(benchmark::State& state) {
   std::unique_ptr<FaceDetector> detector = makeDetector(state);
   if (!detector) return;
   std::size_t i = 0;
+  attendant::bench::CallTimes calls("ms");
   for (auto _ : state) {
-    benchmark::DoNotOptimize(detector->detectFullFrame(scenes[i].image));
+    calls.time([&] { benchmark::DoNotOptimize(detector->detectFullFrame(scenes[i].image)); });
     i = (i + 1) % scenes.size();
   }
+  calls.report(state);
 }
 BENCHMARK(BM_FaceDetectHeadRegion_Peer)->Unit(benchmark::kMillisecond);
 
@@ -148,7 +159,9 @@ void BM_FisherfacesPredict(benchmark::State& state) {
   }
   if (!recognizer.train(faces, labels).isOk()) return state.SkipWithError("training failed");
   const cv::Mat query = recognizer.options().prepare(orlFace(7, 8), cv::Rect());
-  for (auto _ : state) benchmark::DoNotOptimize(recognizer.score(query, 7));
+  attendant::bench::CallTimes calls;
+  for (auto _ : state) calls.time([&] { benchmark::DoNotOptimize(recognizer.score(query, 7)); });
+  calls.report(state);
 }
 BENCHMARK(BM_FisherfacesPredict)->Unit(benchmark::kMicrosecond);
 
@@ -166,7 +179,10 @@ void BM_BodyFeaturesSvm(benchmark::State& state) {
   if (!recognizer.train(sequences, rng).isOk()) return state.SkipWithError("training failed");
   std::vector<const attendant::msg::Skeleton*> window;
   for (int i = 100; i < 115; ++i) window.push_back(&sequences[0].frames[i]);
-  for (auto _ : state) benchmark::DoNotOptimize(recognizer.scoreWindow(window));
+  attendant::bench::CallTimes calls;
+  for (auto _ : state)
+    calls.time([&] { benchmark::DoNotOptimize(recognizer.scoreWindow(window)); });
+  calls.report(state);
 }
 BENCHMARK(BM_BodyFeaturesSvm)->Unit(benchmark::kMicrosecond);
 
@@ -180,17 +196,25 @@ void BM_DressHistograms20Joints(benchmark::State& state) {
   }
   const DressColourFeatures features;
   const DressSignature enrolled = features.extract(image, ColourOrder::kRgb, joints);
+  attendant::bench::CallTimes calls;
   for (auto _ : state) {
-    const DressSignature now = features.extract(image, ColourOrder::kRgb, joints);
-    benchmark::DoNotOptimize(dressSimilarity(now, enrolled));
+    calls.time([&] {
+      const DressSignature now = features.extract(image, ColourOrder::kRgb, joints);
+      benchmark::DoNotOptimize(dressSimilarity(now, enrolled));
+    });
   }
+  calls.report(state);
 }
 BENCHMARK(BM_DressHistograms20Joints)->Unit(benchmark::kMicrosecond);
 
 void BM_FuzzyFusion(benchmark::State& state) {
   Result<std::unique_ptr<FuzzyFusion>> fusion = FuzzyFusion::load(FuzzyFusionOptions{});
   if (!fusion.isOk()) return state.SkipWithError(fusion.status().message().c_str());
-  for (auto _ : state) benchmark::DoNotOptimize(fusion.value()->fuse({0.48, 0.7, 0.55}));
+  attendant::bench::CallTimes calls;
+  for (auto _ : state) {
+    calls.time([&] { benchmark::DoNotOptimize(fusion.value()->fuse({0.48, 0.7, 0.55})); });
+  }
+  calls.report(state);
 }
 BENCHMARK(BM_FuzzyFusion)->Unit(benchmark::kMicrosecond);
 

@@ -47,6 +47,21 @@ UserModelTraining UserModelTraining::fromConfig(const Config& config, FaceDetect
   return t;
 }
 
+UserModelTraining UserModelTraining::standalone(const Config& config) {
+  UserModelTraining t;
+  t.options = UserModelOptions::fromConfig(config);
+  t.face_background = config.getString("enrollment.face_background");
+  t.body_background = config.getString("enrollment.body_background");
+  const FaceRecognizerOptions face = t.options.face;
+  const FaceDetectorOptions detector_options = FaceDetectorOptions::fromConfig(config);
+  t.background = [config, face, detector_options]() -> Result<BackgroundSet> {
+    auto detector = FaceDetector::create(detector_options);
+    if (!detector.isOk()) return detector.status();
+    return loadConfiguredBackground(config, face, *detector.value());
+  };
+  return t;
+}
+
 std::uint64_t samplesFingerprint(const EnrollmentSamples& samples) {
   std::uint64_t h = fnv1a64("attendant-samples");
   for (const cv::Mat& face : samples.faces) {

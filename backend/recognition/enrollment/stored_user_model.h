@@ -42,6 +42,11 @@ struct UserModelTraining {
   // From config; `detector` (which crops the background faces) must
   // outlive the returned value.
   static UserModelTraining fromConfig(const Config& config, FaceDetector& detector);
+  // From config, with a background loader that makes a face detector of its
+  // own (recognition.face.*) on every call: the value shares nothing with
+  // its creator, so a copy may train on another thread (live enrollment's
+  // training worker) while the caller's detector is busy.
+  static UserModelTraining standalone(const Config& config);
 };
 
 // FNV-1a over every face, skeleton and the dress template: a changed sample

@@ -3,6 +3,8 @@
 attendant_module(attendant_recognition_stage
   SOURCES
     live_enrollment.cpp
+    model_training_job.cpp
+    person_scorer.cpp
     recognition_stage.cpp
   DEPENDS
     attendant_recognition_enrollment attendant_runtime_base)

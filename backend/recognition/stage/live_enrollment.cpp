@@ -84,6 +84,7 @@ LiveEnrollmentOptions LiveEnrollmentOptions::fromConfig(const Config& config) {
   LiveEnrollmentOptions o;
   o.capture_frames = static_cast<int>(config.getInt("enrollment.capture_frames"));
   o.store_path = config.getString("enrollment.store_path");
+  o.swap_delay = config.getDouble("enrollment.model_swap_delay");
   o.quality = EnrollmentQuality::fromConfig(config);
   return o;
 }
@@ -103,6 +104,7 @@ std::string describeEnrollment(const EnrollmentReport& r) {
 LiveEnrollment::LiveEnrollment(Bus& bus, LiveEnrollmentOptions options, Rng rng)
     : bus_(bus), options_(std::move(options)), rng_(rng) {}
 
+// The members' destructors wait for the training workers still running.
 LiveEnrollment::~LiveEnrollment() = default;
 
 void LiveEnrollment::setTools(const ObservationExtractor* extractor,
@@ -164,6 +166,11 @@ void LiveEnrollment::start(Stamp now, const msg::Command& command) {
                      std::to_string(status_.frames_seen) + "/" +
                      std::to_string(status_.frames_target) + " frames); ENROLL_CANCEL it first");
   }
+  if (pending_) {
+    return reply(command, false,
+                 "the model of '" + status_.person +
+                     "' is still training; wait for DONE or ENROLL_CANCEL it first");
+  }
   if (extractor_ == nullptr || training_ == nullptr) {
     return reply(command, false, "enrollment is unavailable: no face detector");
   }
@@ -204,10 +211,18 @@ void LiveEnrollment::start(Stamp now, const msg::Command& command) {
 }
 
 void LiveEnrollment::cancel(Stamp now, const msg::Command& command) {
-  if (!session_) return reply(command, false, "no enrollment is in progress");
-  const std::string detail = "enrollment of '" + status_.person + "' cancelled after " +
-                             std::to_string(status_.frames_seen) + " frames; nothing was stored";
+  if (!session_ && !pending_) return reply(command, false, "no enrollment is in progress");
+  const std::string detail =
+      "enrollment of '" + status_.person + "' cancelled " +
+      (pending_ ? std::string("while training")
+                : "after " + std::to_string(status_.frames_seen) + " frames") +
+      "; nothing was stored";
   session_.reset();
+  if (pending_) {
+    // The worker cannot be interrupted; its result is dropped when it ends.
+    abandoned_.push_back(std::move(pending_->job));
+    pending_.reset();
+  }
   status_.state = State::kIdle;
   status_.command_id = command.id;
   status_.detail = detail;
@@ -258,9 +273,8 @@ void LiveEnrollment::fail(Stamp stamp, const std::string& why) {
   publishEvent(stamp, status_.detail);
 }
 
-std::optional<LiveEnrollment::Trained> LiveEnrollment::addFrame(const msg::RawImage& color,
-                                                                const msg::Skeletons& skeletons) {
-  if (!session_) return std::nullopt;
+void LiveEnrollment::addFrame(const msg::RawImage& color, const msg::Skeletons& skeletons) {
+  if (!session_) return;
   const Stamp stamp = skeletons.header.stamp;
   session_->addFrame(color, skeletons);
   status_.frames_seen = session_->framesSeen();
@@ -273,12 +287,12 @@ std::optional<LiveEnrollment::Trained> LiveEnrollment::addFrame(const msg::RawIm
     status_.detail = "capturing '" + status_.person + "': " + std::to_string(status_.frames_seen) +
                      "/" + std::to_string(status_.frames_target) + " frames";
     publishStatus(stamp);
-    return std::nullopt;
+    return;
   }
-  return finish(stamp);
+  finishCapture(stamp);
 }
 
-std::optional<LiveEnrollment::Trained> LiveEnrollment::finish(Stamp stamp) {
+void LiveEnrollment::finishCapture(Stamp stamp) {
   const std::unique_ptr<EnrollmentSession> session = std::move(session_);
   status_.state = State::kTraining;
   status_.detail = "training the model of '" + status_.person + "' on " +
@@ -286,38 +300,66 @@ std::optional<LiveEnrollment::Trained> LiveEnrollment::finish(Stamp stamp) {
                    std::to_string(status_.skeleton_samples) + " skeleton samples";
   publishStatus(stamp);
   // The capture's last stamp: the same scenario and seed give the same store rows.
-  const EnrollmentSamples samples = session->finish(stamp.ns(), true);
-  auto trained = trainUserModel(samples, *training_, rng_);
-  if (!trained.isOk()) {
-    fail(stamp, trained.status().message());
+  EnrollmentSamples samples = session->finish(stamp.ns(), true);
+  auto pending = std::make_unique<PendingTraining>();
+  // A stream of its own per training, named by its ordinal: the draws do
+  // not depend on cancelled or failed trainings' consumption.
+  ++trainings_;
+  EnrollmentReport capture;
+  capture.frames_seen = session->framesSeen();
+  capture.frames_rejected = session->framesRejected();
+  pending->job = std::make_unique<ModelTrainingJob>(
+      std::move(samples), *training_, rng_.fork("training " + std::to_string(trainings_)), capture);
+  pending->swap_at = stamp + Duration::seconds(std::max(0.0, options_.swap_delay));
+  pending_ = std::move(pending);
+}
+
+void LiveEnrollment::reapAbandoned() {
+  abandoned_.erase(
+      std::remove_if(abandoned_.begin(), abandoned_.end(),
+                     [](const std::unique_ptr<ModelTrainingJob>& job) { return job->finished(); }),
+      abandoned_.end());
+}
+
+std::optional<LiveEnrollment::Trained> LiveEnrollment::poll(Stamp now) {
+  reapAbandoned();
+  if (!pending_ || now < pending_->swap_at) return std::nullopt;
+  PendingTraining pending = std::move(*pending_);
+  pending_.reset();
+  return commit(now, std::move(pending));
+}
+
+std::optional<LiveEnrollment::Trained> LiveEnrollment::commit(Stamp now, PendingTraining pending) {
+  ModelTrainingJob::Outcome outcome = pending.job->wait();
+  if (!outcome.trained.isOk()) {
+    fail(now, outcome.trained.status().message());
     return std::nullopt;
   }
+  const EnrollmentSamples& samples = pending.job->samples();
+  StoredUserModel& trained = outcome.trained.value();
   Trained out;
-  out.report = trained.value().report;
-  out.report.frames_seen = session->framesSeen();
-  out.report.frames_rejected = session->framesRejected();
-  out.model = std::move(trained.value().model);
+  out.report = trained.report;  // with the capture's frame counts
+  out.model = std::move(trained.model);
   status_.user_id = 0;
   if (!options_.store_path.empty()) {
     // Samples and model in the store before the model is used: a user the
     // store does not hold would be lost on restart.
     auto store = openStore();
     if (!store.isOk()) {
-      fail(stamp, store.status().message());
+      fail(now, store.status().message());
       return std::nullopt;
     }
     if (Status s = store.value()->addUser(samples); !s.isOk()) {
-      fail(stamp, s.message());
+      fail(now, s.message());
       return std::nullopt;
     }
     const ModelRecord record{kUserModelKind, kUserModelFormatVersion,
-                             userModelParams(*training_, samples),
-                             out.model->serialize(out.report)};
+                             userModelParams(*training_, samples), std::move(outcome.blob)};
     if (Status s = store.value()->putModel(samples.name, record); !s.isOk()) {
       // Samples without a model are retrained on the next load; keep the
       // store consistent with what this reports all the same.
       (void)store.value()->deleteUser(samples.name);
-      fail(stamp, s.message());
+      fail(now, s.message());
       return std::nullopt;
     }
     if (auto users = store.value()->listUsers(); users.isOk()) {
@@ -333,9 +375,9 @@ std::optional<LiveEnrollment::Trained> LiveEnrollment::finish(Stamp stamp) {
                    (status_.user_id != 0 ? "; stored as user " + std::to_string(status_.user_id)
                                          : "; not stored");
   moduleLogger("recognition")
-      ->info("{}; trained in {:.0f} ms", status_.detail, trained.value().elapsed_ms);
-  publishStatus(stamp);
-  publishEvent(stamp, status_.detail);
+      ->info("{}; trained in {:.0f} ms on the training worker", status_.detail, trained.elapsed_ms);
+  publishStatus(now);
+  publishEvent(now, status_.detail);
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "backend/recognition/stage/recognition_stage.h"
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "backend/core/logging.h"
@@ -9,33 +8,6 @@
 #include "backend/recognition/enrollment/stored_user_model.h"
 
 namespace attendant::recognition {
-namespace {
-
-double medianScore(const std::deque<std::pair<Stamp, double>>& scores) {
-  std::vector<double> values;
-  values.reserve(scores.size());
-  for (const auto& [stamp, score] : scores) values.push_back(score);
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(mid), values.end());
-  if (values.size() % 2 == 1) return values[mid];
-  return 0.5 *
-         (values[mid] + *std::max_element(values.begin(), values.begin() + static_cast<long>(mid)));
-}
-
-}  // namespace
-
-RecognitionStageOptions RecognitionStageOptions::fromConfig(const Config& config) {
-  RecognitionStageOptions options;
-  options.face_rate = config.getDouble("following.recognition.face_rate");
-  options.face_hold = config.getDouble("following.recognition.face_hold");
-  options.body_memory = config.getDouble("following.recognition.body_memory");
-  options.forget_after = config.getDouble("following.recognition.forget_after");
-  options.body_window = static_cast<int>(config.getInt("recognition.body.window"));
-  options.body_min_usable = std::max(
-      1, static_cast<int>(std::ceil(config.getDouble("recognition.body.min_usable_fraction") *
-                                    options.body_window)));
-  return options;
-}
 
 RecognitionStage::RecognitionStage(std::vector<EnrollmentFrame> enrollment,
                                    std::string enrollment_name)
@@ -44,13 +16,14 @@ RecognitionStage::RecognitionStage(std::vector<EnrollmentFrame> enrollment,
 RecognitionStage::~RecognitionStage() = default;
 
 void RecognitionStage::applyConfig(const Config& config) {
-  options_ = RecognitionStageOptions::fromConfig(config);
+  options_ = PersonScoringOptions::fromConfig(config);
+  if (scorer_) scorer_->setOptions(options_);
   if (live_enrollment_) live_enrollment_->setOptions(LiveEnrollmentOptions::fromConfig(config));
 }
 
 Status RecognitionStage::connect(StageContext& context) {
   bus_ = &context.bus();
-  options_ = RecognitionStageOptions::fromConfig(context.config());
+  options_ = PersonScoringOptions::fromConfig(context.config());
   color_ = context.input(topics::kCameraColor, 4);
   skeletons_ = context.input(topics::kSkeletons, 8);
   people_ = context.input(topics::kPeople, 4);
@@ -63,6 +36,7 @@ Status RecognitionStage::connect(StageContext& context) {
   if (!fusion.isOk()) return fusion.status();
   fusion_ = std::move(fusion.value());
   Status status = buildModel(context);
+  if (scorer_) scorer_->setModel(model_.get());
   // The frames are only needed once.
   enrollment_.clear();
   enrollment_.shrink_to_fit();
@@ -80,7 +54,10 @@ Status RecognitionStage::buildModel(StageContext& context) {
   const UserModelOptions model_options = UserModelOptions::fromConfig(config);
   extractor_ =
       std::make_unique<ObservationExtractor>(*detector_, model_options.face, model_options.dress);
-  training_ = UserModelTraining::fromConfig(config, *detector_);
+  scorer_ = std::make_unique<PersonScorer>(*extractor_, *fusion_, options_);
+  // Standalone: live enrollment trains copies of it on a worker thread
+  // while this stage's detector is in use.
+  training_ = UserModelTraining::standalone(config);
   live_enrollment_->setTools(extractor_.get(), &*training_);
 
   // Malformed subject lists are configuration errors, even when a stored
@@ -167,14 +144,10 @@ void RecognitionStage::publishEvent(Stamp stamp, const std::string& kind,
 }
 
 void RecognitionStage::useModel(std::unique_ptr<UserModel> model, const EnrollmentReport& report) {
+  // The scorer lets go of the old model before it is destroyed.
+  if (scorer_) scorer_->setModel(model.get());
   model_ = std::move(model);
   report_ = report;
-  // Scores held from the previous model mean nothing for this one.
-  for (auto& [id, history] : bodies_) {
-    history.face.reset();
-    history.has_face_try = false;
-    history.body_scores.clear();
-  }
 }
 
 void RecognitionStage::update(Stamp now) {
@@ -192,6 +165,11 @@ void RecognitionStage::update(Stamp now) {
                    "the user '" + *deleted + "' was deleted: recognition gives no scores");
     }
   }
+  // A live enrollment's model, at its fixed swap point (this may wait for
+  // the training worker): the frames of this update are scored with it.
+  if (auto trained = live_enrollment_->poll(now)) {
+    useModel(std::move(trained->model), trained->report);
+  }
   if (auto people = people_->takeLatest()) latest_people_ = people;
   for (auto& color : color_->drain()) {
     recent_color_.push_back(std::move(color));
@@ -204,9 +182,7 @@ void RecognitionStage::update(Stamp now) {
     }
     if (!color) continue;
     process(*skeletons, *color);
-    if (auto trained = live_enrollment_->addFrame(*color, *skeletons)) {
-      useModel(std::move(trained->model), trained->report);
-    }
+    live_enrollment_->addFrame(*color, *skeletons);
   }
 }
 
@@ -217,97 +193,28 @@ void RecognitionStage::process(const msg::Skeletons& skeletons, const msg::RawIm
   msg::FusionResult fused;
   fused.header = scores.header;
   fused.accept_threshold = fusion_->acceptThreshold();
-  auto image = imageView(color);
+  auto view = imageView(color);
+  const cv::Mat image = view.isOk() ? view.value() : cv::Mat();
   for (const msg::Skeleton& body : skeletons.bodies) {
-    BodyHistory& history = bodies_[body.body_id];
-    history.frames.push_back(body);
-    while (static_cast<int>(history.frames.size()) > std::max(1, options_.body_window)) {
-      history.frames.pop_front();
+    PersonScore person;
+    if (scorer_) {
+      person = scorer_->score(stamp, image, body);
+    } else {
+      // No face detector: no model either, so no modality and no decision.
+      person.scores.body_id = person.fusion.body_id = body.body_id;
+      person.fusion.rule_block = "none";
     }
-    history.last_seen = stamp;
-
-    msg::PersonModalityScores person;
-    person.body_id = body.body_id;
     if (latest_people_) {
       for (const auto& track : latest_people_->people) {
-        if (track.skeleton_body_id == body.body_id && track.id != 0) person.track_id = track.id;
-      }
-    }
-    FusionInputs inputs;
-    if (model_ && image.isOk() && image.value().channels() == 3) {
-      const bool face_due = model_->hasFace() &&
-                            (!history.has_face_try || (stamp - history.last_face_try).toSeconds() >=
-                                                          1.0 / std::max(0.1, options_.face_rate));
-      const PersonObservation seen = extractor_->observe(image.value(), body, face_due);
-      if (face_due) {
-        history.has_face_try = true;
-        history.last_face_try = stamp;
-        if (seen.face) {
-          history.face = model_->scoreFace(seen.prepared_face);
-          history.face_rect = *seen.face;
-          history.face_stamp = stamp;
-        }
-      }
-      if (history.face && (stamp - history.face_stamp).toSeconds() <= options_.face_hold) {
-        person.has_face = true;
-        person.face_distance = history.face->normalised;
-        person.face_raw_distance = history.face->distance;
-        person.face_x = history.face_rect.x;
-        person.face_y = history.face_rect.y;
-        person.face_width = history.face_rect.width;
-        person.face_height = history.face_rect.height;
-        inputs.face_distance = person.face_distance;
-      }
-      std::vector<const msg::Skeleton*> window;
-      for (const auto& frame : history.frames) window.push_back(&frame);
-      if (auto body_score = model_->scoreBody(window, options_.body_min_usable)) {
-        history.body_scores.emplace_back(stamp, body_score->similarity);
-      }
-      // Body sizes do not change: the scores of this body id's recent
-      // windows measure the same thing, and their median carries over turns
-      // and close approaches, when the window is unusable.
-      while (!history.body_scores.empty() &&
-             (stamp - history.body_scores.front().first).toSeconds() > options_.body_memory) {
-        history.body_scores.pop_front();
-      }
-      if (!history.body_scores.empty()) {
-        person.has_body = true;
-        person.body_similarity = medianScore(history.body_scores);
-        inputs.body_similarity = person.body_similarity;
-      }
-      if (seen.dress.valid.any()) {
-        if (auto dress = model_->scoreDress(seen.dress)) {
-          person.has_dress = true;
-          person.dress_similarity = *dress;
-          inputs.dress_similarity = person.dress_similarity;
+        if (track.skeleton_body_id == body.body_id && track.id != 0) {
+          person.scores.track_id = person.fusion.track_id = track.id;
         }
       }
     }
-    msg::PersonFusion decision;
-    decision.body_id = person.body_id;
-    decision.track_id = person.track_id;
-    if (auto result = fusion_->fuse(inputs); result.isOk()) {
-      decision.score = result.value().score;
-      decision.accepted = result.value().accepted;
-      decision.rule_block = result.value().rule_block;
-      for (const auto& rule : result.value().fired) {
-        decision.fired.push_back({rule.rule, rule.activation});
-      }
-    } else {
-      decision.rule_block = "none";  // no modality this frame: no decision
-    }
-    scores.people.push_back(person);
-    fused.people.push_back(std::move(decision));
+    scores.people.push_back(std::move(person.scores));
+    fused.people.push_back(std::move(person.fusion));
   }
-  // Bodies the tracker has not reported for a while are gone (a re-acquired
-  // person gets a new body id from the tracker).
-  for (auto it = bodies_.begin(); it != bodies_.end();) {
-    if ((stamp - it->second.last_seen).toSeconds() > options_.forget_after) {
-      it = bodies_.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  if (scorer_) scorer_->forgetStale(stamp);
   bus_->publish(topics::kRecognitionScores, std::move(scores));
   bus_->publish(topics::kRecognitionFusion, std::move(fused));
 }

@@ -19,12 +19,14 @@
 // starts without a model.
 //
 // It also answers the ENROLL_* commands on /command (live_enrollment.h):
-// a user enrolled from the camera replaces the model at once, and deleting
-// the user whose model is in use drops it.
+// a user enrolled from the camera is trained on a worker thread while the
+// stage goes on with the model it has, and replaces it at a fixed point in
+// source time (enrollment.model_swap_delay after the capture); deleting the
+// user whose model is in use drops it. The per-person work is PersonScorer
+// (person_scorer.h).
 #pragma once
 
 #include <deque>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +37,7 @@
 #include "backend/recognition/enrollment/user_model.h"
 #include "backend/recognition/fusion/fuzzy_fusion.h"
 #include "backend/recognition/stage/live_enrollment.h"
+#include "backend/recognition/stage/person_scorer.h"
 #include "backend/runtime/stage.h"
 
 namespace attendant::recognition {
@@ -44,20 +47,8 @@ struct EnrollmentFrame {
   msg::Skeletons skeletons;
 };
 
-struct RecognitionStageOptions {
-  double face_rate = 10.0;    // Hz, face detections per body
-  double face_hold = 0.5;     // s, a face score is reused this long when not re-detected
-  double body_memory = 10.0;  // s, window scores of one body id pooled by their median
-  int body_window = 15;       // frames per body-size decision
-  // Frames of the window that must pass the body method's quality checks
-  // for a body score, 1 (recognition.body.min_usable_fraction x window).
-  int body_min_usable = 9;
-  double forget_after = 1.0;  // s, a body id unseen this long is dropped
-
-  static RecognitionStageOptions fromConfig(const Config& config);
-};
-
-// Thread-safety: the pipeline calls it from one thread at a time.
+// Thread-safety: the pipeline calls it from one thread at a time; live
+// enrollment's training runs on a worker of its own.
 class RecognitionStage final : public Stage {
  public:
   explicit RecognitionStage(std::vector<EnrollmentFrame> enrollment = {},
@@ -76,26 +67,13 @@ class RecognitionStage final : public Stage {
   std::string modelUser() const { return model_ ? model_->name() : std::string(); }
 
  private:
-  struct BodyHistory {
-    std::deque<msg::Skeleton> frames;
-    Stamp last_seen;
-    Stamp last_face_try;
-    bool has_face_try = false;
-    std::optional<FaceScore> face;
-    cv::Rect face_rect;
-    Stamp face_stamp;
-    // The window scores of this body id (one person: the tracker gives a
-    // re-acquired person a new id) over the last body_memory seconds.
-    std::deque<std::pair<Stamp, double>> body_scores;
-  };
-
   Status buildModel(StageContext& context);
   void process(const msg::Skeletons& skeletons, const msg::RawImage& color);
   void publishEvent(Stamp stamp, const std::string& kind, const std::string& detail);
   void useModel(std::unique_ptr<UserModel> model, const EnrollmentReport& report);
 
   Bus* bus_ = nullptr;
-  RecognitionStageOptions options_;
+  PersonScoringOptions options_;
   std::vector<EnrollmentFrame> enrollment_;
   std::string enrollment_name_;
   EnrollmentReport report_;
@@ -106,12 +84,12 @@ class RecognitionStage final : public Stage {
   MailboxHandle<msg::Command> commands_;
   std::unique_ptr<UserModel> model_;
   std::unique_ptr<FuzzyFusion> fusion_;
+  std::unique_ptr<PersonScorer> scorer_;  // set once the face detector exists
   MailboxHandle<msg::RawImage> color_;
   MailboxHandle<msg::Skeletons> skeletons_;
   MailboxHandle<msg::PeopleTracks> people_;
   std::deque<std::shared_ptr<const msg::RawImage>> recent_color_;
   std::shared_ptr<const msg::PeopleTracks> latest_people_;
-  std::map<std::uint32_t, BodyHistory> bodies_;
   std::vector<std::string> pending_events_;
   bool events_published_ = false;
 };

@@ -1,113 +1,48 @@
 // ENROLL_START / ENROLL_CANCEL / ENROLL_DELETE through the same /command
 // queue the consoles use, answered by the recognition stage: the capture's
 // status progression, exactly one reply per command, the user in the store
-// and recognition with the new model at once; a cancelled capture stores
-// nothing; unknown ids and a missing store are refused with a reason.
+// and recognition with the new model from its swap point on; a cancelled
+// capture stores nothing; unknown ids and a missing store are refused with
+// a reason. The training worker and the face path have tests of their own
+// (live_enrollment_training_test.cpp, live_enrollment_face_test.cpp).
 #include "backend/recognition/stage/live_enrollment.h"
 
 #include <gtest/gtest.h>
 
 #include <iostream>
-#include <map>
 #include <memory>
 #include <vector>
 
 #include "backend/recognition/enrollment/enrollment_store.h"
-#include "backend/runtime/backend.h"
-#include "tests/support/test_paths.h"
+#include "tests/backend/recognition/stage/enrollment_run.h"
 
 namespace attendant::recognition {
 namespace {
 
 using State = msg::EnrollmentStatus::State;
-using testing::scratchDir;
-using testing::sourceDir;
+using ::attendant::testing::scratchDir;
+using testing::EnrollmentRun;
+using testing::expectOneReplyEach;
+using testing::personsScored;
 
 constexpr auto kStart = ::attendant::Command_Kind_ENROLL_START;
 constexpr auto kCancel = ::attendant::Command_Kind_ENROLL_CANCEL;
 constexpr auto kDelete = ::attendant::Command_Kind_ENROLL_DELETE;
-constexpr auto kOperator = ::attendant::Command_Source_OPERATOR;
 constexpr int kCaptureFrames = 30;
+// Source time from the capture's end to the model swap: short, since
+// follow_short's user walks off while nobody is recognised.
+constexpr double kSwapDelay = 0.5;
 
-// Everything the tests look at, recorded from the bus.
-struct Recorded {
-  std::vector<msg::EnrollmentStatus> status;
-  std::map<std::uint64_t, std::vector<msg::CommandReply>> replies;
-  std::vector<msg::FusionResult> fusion;
-  std::vector<msg::ModalityScores> scores;
-};
-
-class EnrollmentRun {
- public:
-  explicit EnrollmentRun(const std::string& store_path) {
-    BackendOptions options;
-    options.scenario_path = sourceDir() + "/sessions/scenarios/follow_short.yaml";
-    EXPECT_TRUE(options.config.applyAssignment("enrollment.store_path=" + store_path).isOk());
-    EXPECT_TRUE(options.config
-                    .applyAssignment("enrollment.capture_frames=" + std::to_string(kCaptureFrames))
-                    .isOk());
-    auto created = Backend::create(std::move(options));
-    if (!created.isOk()) {
-      error = created.status().toString();
-      return;
-    }
-    backend = std::move(created.value());
-    subs.push_back(backend->subscribe(
-        topics::kEnrollmentStatus, [this](const std::shared_ptr<const msg::EnrollmentStatus>& s) {
-          rec.status.push_back(*s);
-        }));
-    subs.push_back(backend->subscribe(topics::kCommandReply,
-                                      [this](const std::shared_ptr<const msg::CommandReply>& r) {
-                                        rec.replies[r->command_id].push_back(*r);
-                                      }));
-    subs.push_back(backend->subscribe(
-        topics::kRecognitionFusion,
-        [this](const std::shared_ptr<const msg::FusionResult>& f) { rec.fusion.push_back(*f); }));
-    subs.push_back(backend->subscribe(
-        topics::kRecognitionScores,
-        [this](const std::shared_ptr<const msg::ModalityScores>& s) { rec.scores.push_back(*s); }));
-  }
-
-  std::uint64_t send(msg::CommandKind kind, const std::string& argument) {
-    return backend->sendCommand(kind, kOperator, "test", argument);
-  }
-  // Steps until `done` holds or `seconds` of scenario time pass.
-  template <typename Done>
-  bool stepUntil(double seconds, Done done) {
-    const Stamp until = backend->now() + Duration::seconds(seconds);
-    while (backend->now() < until) {
-      if (!backend->step()) return false;
-      if (done()) return true;
-    }
-    return false;
-  }
-  State lastState() const { return rec.status.empty() ? State::kIdle : rec.status.back().state; }
-  bool settled() const { return lastState() == State::kDone || lastState() == State::kFailed; }
-
-  std::unique_ptr<Backend> backend;
-  std::string error;
-  Recorded rec;
-  std::vector<Subscription> subs;
-};
-
-void expectOneReplyEach(const Recorded& rec) {
-  for (const auto& [id, replies] : rec.replies) {
-    EXPECT_EQ(replies.size(), 1u) << "command " << id << " got " << replies.size() << " replies";
-  }
-}
-
-int personsScored(const std::vector<msg::ModalityScores>& scores) {
-  int n = 0;
-  for (const auto& s : scores) {
-    for (const auto& p : s.people) n += p.has_face || p.has_body || p.has_dress ? 1 : 0;
-  }
-  return n;
+EnrollmentRun followShort(const std::string& store_path) {
+  return EnrollmentRun("follow_short.yaml", store_path,
+                       {"enrollment.capture_frames=" + std::to_string(kCaptureFrames),
+                        "enrollment.model_swap_delay=" + std::to_string(kSwapDelay)});
 }
 
 TEST(LiveEnrollment, EnrollsTheUserInFrontOfTheCameraStoresAndRecognisesHer) {
   ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
   const std::string store_path = scratchDir("live_enrollment_enroll") + "/users.db";
-  EnrollmentRun run(store_path);
+  EnrollmentRun run = followShort(store_path);
   ASSERT_TRUE(run.backend) << run.error;
   run.stepUntil(0.5, [] { return false; });
   // The store is empty: no model, no modality scores yet.
@@ -140,6 +75,11 @@ TEST(LiveEnrollment, EnrollsTheUserInFrontOfTheCameraStoresAndRecognisesHer) {
   const msg::EnrollmentStatus& done = status.back();
   EXPECT_EQ(training.state, State::kTraining);
   EXPECT_EQ(training.frames_seen, kCaptureFrames);
+  // Trained off the stage's thread, swapped in at the first step at or
+  // after the capture's end + the swap delay, whatever the training took.
+  const double swap_after = (done.header.stamp - training.header.stamp).toSeconds();
+  EXPECT_GE(swap_after, kSwapDelay);
+  EXPECT_LT(swap_after, kSwapDelay + run.backend->tick().toSeconds() + 1e-9);
   EXPECT_EQ(done.frames_seen, kCaptureFrames);
   EXPECT_NE(done.body_id, 0u);
   // follow_short's user stands with her back to the robot (she is to be
@@ -168,7 +108,7 @@ TEST(LiveEnrollment, EnrollsTheUserInFrontOfTheCameraStoresAndRecognisesHer) {
     EXPECT_FALSE(models.value()[0].blob.empty());
   }
 
-  // Recognition scores the new model at once: the enrolled body is accepted
+  // Recognition scores with the new model from the swap: the enrolled body is accepted
   // within a second.
   const std::size_t fusion_before = run.rec.fusion.size();
   run.stepUntil(1.0, [] { return false; });
@@ -210,7 +150,7 @@ TEST(LiveEnrollment, EnrollsTheUserInFrontOfTheCameraStoresAndRecognisesHer) {
 TEST(LiveEnrollment, CancelMidCaptureStoresNothing) {
   ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
   const std::string store_path = scratchDir("live_enrollment_cancel") + "/users.db";
-  EnrollmentRun run(store_path);
+  EnrollmentRun run = followShort(store_path);
   ASSERT_TRUE(run.backend) << run.error;
   const std::uint64_t start = run.send(kStart, "dave");
   ASSERT_TRUE(run.stepUntil(
@@ -245,7 +185,7 @@ TEST(LiveEnrollment, CancelMidCaptureStoresNothing) {
 
 TEST(LiveEnrollment, DeleteOfAnUnknownIdIsRefusedWithAReason) {
   ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
-  EnrollmentRun run(scratchDir("live_enrollment_delete") + "/users.db");
+  EnrollmentRun run = followShort(scratchDir("live_enrollment_delete") + "/users.db");
   ASSERT_TRUE(run.backend) << run.error;
   const std::uint64_t unknown = run.send(kDelete, "42");
   const std::uint64_t empty = run.send(kDelete, "");
@@ -268,7 +208,7 @@ TEST(LiveEnrollment, DeleteOfAnUnknownIdIsRefusedWithAReason) {
 // captured, not the one nearest the camera's axis; a bad id is refused.
 TEST(LiveEnrollment, EnrollsThePickedBodyAndRefusesABadBodyId) {
   ATTENDANT_REQUIRE_DATA(faces, "faces/orl");
-  EnrollmentRun run(scratchDir("live_enrollment_pick") + "/users.db");
+  EnrollmentRun run = followShort(scratchDir("live_enrollment_pick") + "/users.db");
   ASSERT_TRUE(run.backend) << run.error;
   const std::uint64_t letters = run.send(kStart, "gail|body=abc");
   const std::uint64_t zero = run.send(kStart, "gail|body=0");
@@ -294,6 +234,7 @@ TEST(LiveEnrollment, EnrollsThePickedBodyAndRefusesABadBodyId) {
   EXPECT_NE(reply.reason.find("enrolling 'gail' (body 999)"), std::string::npos) << reply.reason;
   EXPECT_EQ(run.rec.status.back().face_samples, 0);
   EXPECT_EQ(run.rec.status.back().last_rejection, "body 999 is not in view");
+  expectOneReplyEach(run.rec);
 }
 
 // Without a store or the camera tools, on a bare bus: refusals only.
