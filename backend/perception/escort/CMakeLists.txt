@@ -2,10 +2,13 @@
 # face particle filter, gestures from 3D feature points, and the stage that runs them on
 # the head camera's frames.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-# PCL's Euclidean clustering finds objects on the floor; only its individual
-# libraries are linked (${PCL_LIBRARIES} would drag in VTK and Qt).
-find_package(PCL REQUIRED COMPONENTS common kdtree octree search sample_consensus filters
-             segmentation)
+# PCL's Euclidean clustering finds objects on the floor. Its template is
+# compiled in (floor_object_detector.cpp) rather than linked from
+# libpcl_segmentation: that library pulls in libpcl_ml, which exports its own
+# copy of libsvm's C functions (svm_train, svm_predict_values) with another
+# struct layout, and they would replace the real libsvm's that the body-size
+# SVM links (seen: garbage svm_model fields under ASan).
+find_package(PCL REQUIRED COMPONENTS common kdtree search)
 # The bar model is compiled in, so executables run from any directory.
 set(escort_embedded_sources "")
 attendant_embed_resource(escort_embedded_sources wheelchairGripBarModel
@@ -22,5 +25,5 @@ attendant_module(attendant_perception_escort
     escort_perception_stage.cpp
     ${escort_embedded_sources}
   DEPENDS attendant_core attendant_msgs attendant_runtime_base Eigen3::Eigen opencv_core
-          opencv_imgproc pcl_segmentation pcl_search pcl_kdtree pcl_common)
+          opencv_imgproc pcl_search pcl_kdtree pcl_common)
 target_include_directories(attendant_perception_escort SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -1,9 +1,13 @@
 #include "backend/perception/escort/floor_object_detector.h"
 
+// The clustering template is instantiated here, not taken from
+// libpcl_segmentation (see this module's CMakeLists.txt: its libpcl_ml
+// dependency would shadow libsvm).
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/impl/extract_clusters.hpp>
 
 #include <algorithm>
 
