@@ -3,29 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "backend/control/escort/escort_state_machine.h"
+#include "backend/sim/world.h"
+
 namespace attendant {
-namespace {
-
-bool isPushing(const std::string& s) {
-  return s == "pushing_forward" || s == "pushing_backward" || s == "turning_left" ||
-         s == "turning_right";
-}
-
-// The terrain under a point as the simulator sees it (the last listed region
-// wins); plain floor is even.
-sim::FloorType floorAt(const sim::Scenario& scenario, const Eigen::Vector2d& p) {
-  for (auto it = scenario.floor.rbegin(); it != scenario.floor.rend(); ++it) {
-    if ((p.array() >= it->min.array()).all() && (p.array() <= it->max.array()).all()) {
-      return it->type;
-    }
-  }
-  return sim::FloorType::kEven;
-}
-
-}  // namespace
 
 void EscortStopMetrics::onState(double t, const std::string& state, const std::string& reason) {
-  const bool pushing = isPushing(state);
+  const bool pushing = control::escortStatePushes(state);
   // A new push (from a stop or a wait) learns the attitude afresh.
   if (pushing && !pushing_) segment_start_ = robot_;
   pushing_ = pushing;
@@ -66,8 +50,11 @@ void EscortStopMetrics::addTo(const sim::Scenario& scenario, nlohmann::json* met
     m["collision_stop_delay_max_ms"] =
         1e3 * *std::max_element(collision_delays_s_.begin(), collision_delays_s_.end());
   }
+  // The terrain as the simulator sees it; plain floor is even.
+  const sim::World world(scenario);
   const auto rough = [&](const Eigen::Vector2d& p) {
-    return floorAt(scenario, p) == sim::FloorType::kRough;
+    const sim::FloorRegion* floor = world.floorAt(p);
+    return floor != nullptr && floor->type == sim::FloorType::kRough;
   };
   double even_s = 0.0, rough_s = 0.0;
   for (const PushSample& s : pushed_) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "backend/control/escort/escort_state_machine.h"
 #include "backend/core/geometry.h"
 #include "backend/msgs/manipulation_topics.h"
 #include "backend/sim/gesture_script_score.h"
@@ -76,9 +77,7 @@ void EscortSummary::subscribe(Backend& backend, std::vector<Subscription>* subsc
 
 bool EscortSummary::pushing() const {
   // Before the first state message the escort waits; nothing is pushed.
-  const std::string& s = last_behavior_state_;
-  return s == "pushing_forward" || s == "pushing_backward" || s == "turning_left" ||
-         s == "turning_right";
+  return control::escortStatePushes(last_behavior_state_);
 }
 
 void EscortSummary::onArmCommand(const msg::ArmCommand& command) {

@@ -60,6 +60,14 @@ const char* escortStateName(EscortState state) {
   return "unknown";
 }
 
+bool escortStatePushes(const std::string& state_name) {
+  for (EscortState s : {EscortState::kPushingForward, EscortState::kPushingBackward,
+                        EscortState::kTurningLeft, EscortState::kTurningRight}) {
+    if (state_name == escortStateName(s)) return true;
+  }
+  return false;
+}
+
 const char* escortEventName(EscortEvent event) {
   switch (event) {
     case EscortEvent::kObstacleAhead:

@@ -31,6 +31,8 @@ enum class EscortState {
   kWaitingForFace,  // holding the object until the user looks back
 };
 const char* escortStateName(EscortState state);
+// Whether the state (by escortStateName) walks the chair: pushing or turning.
+bool escortStatePushes(const std::string& state_name);
 
 // Perception and body events the behaviour reacts to.
 enum class EscortEvent {
