@@ -12,13 +12,13 @@ npm ci --prefix tests/interop --no-audit --no-fund --loglevel=error
 scripts/check-format.sh
 
 scripts/build.sh build -DCMAKE_BUILD_TYPE=Release
-# Long evaluations on whole real data sets (label "evaluation") are left to
-# `ctest -L evaluation`; their targets are asserted by shorter backend tests.
+# Every test, including the evaluations on whole real data sets and the
+# following scenarios (label "evaluation", about 2 min with -j2).
 (cd build && xvfb-run -a -s '-screen 0 1280x800x24' \
-  ctest -LE evaluation --output-on-failure -j2 --timeout 900)
+  ctest --output-on-failure -j2 --timeout 900)
 
 # Sanitizer pass: the backend only (no GUI, no benchmarks), its tests
-# labelled "backend" except the long evaluations on real data sets.
+# labelled "backend" except the evaluations on whole real data sets (Release only).
 # -O1 -g1 (asserts on): line tables are enough for the reports and the build is much cheaper.
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DATTENDANT_SANITIZE=address \

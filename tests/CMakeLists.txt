@@ -16,7 +16,7 @@ target_compile_definitions(attendant_test_support PRIVATE
 # attendant_test(NAME SOURCES ... DEPENDS ... [LABELS ...]): one gtest
 # executable; each test case becomes a ctest test with the given labels.
 # Labels: "backend" tests also run in the sanitizer pass, except those also
-# labelled "evaluation" (long runs on real data sets, Release only).
+# labelled "evaluation" (whole real data sets and scenarios: Release only).
 function(attendant_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -18,8 +18,8 @@ attendant_test(test_following_short
 
 # Whole-pipeline runs of the following scenarios (simulator, recognition,
 # people tracking, behaviour); they need ../shared/data. 40-60 s of
-# simulated time with the camera rendered at 30 Hz take 15-40 s each here:
-# an evaluation, not a CI test.
+# simulated time with the camera rendered at 30 Hz take 7-12 s each in
+# Release: in the Release pass of CI, not under the sanitizers.
 attendant_test(test_following_scenarios
   SOURCES
     follow_run.cpp
