@@ -27,7 +27,9 @@ add_library(attendant_gui_lib STATIC
   scene_adapter.cpp
   scene_feeder.cpp
   screenshot_runner.cpp
+  session_comparison_adapter.cpp
   session_review.cpp
+  session_rerun.cpp
   simulation_controller.cpp
   skeleton_adapter.cpp
   status_adapters.cpp

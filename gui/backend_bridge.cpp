@@ -1,5 +1,6 @@
 #include "gui/backend_bridge.h"
 
+#include "backend/msgs/slam_topics.h"
 #include "backend/runtime/backend.h"
 
 namespace attendant::gui {
@@ -26,6 +27,8 @@ struct BackendBridge::Inbox {
   LatestSlot<msg::ParticleSet> wheelchair_particles;
   LatestSlot<msg::ParticleSet> face_particles;
   LatestSlot<msg::FollowState> follow;
+  LatestSlot<msg::MapPose> map_pose;
+  LatestSlot<msg::OccupancyMap> map;
   LatestSlot<msg::FaceEstimate> face;
   LatestSlot<msg::Gesture> gesture;
   LatestSlot<msg::ObstacleEstimate> obstacle;
@@ -123,6 +126,12 @@ void BackendBridge::subscribeScene(Backend& backend) {
   subscriptions_.push_back(
       into(backend, topics::kFollowState, inbox_,
            [](Inbox& in, const std::shared_ptr<const msg::FollowState>& m) { in.follow.put(m); }));
+  subscriptions_.push_back(
+      into(backend, topics::kMapPose, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::MapPose>& m) { in.map_pose.put(m); }));
+  subscriptions_.push_back(
+      into(backend, topics::kMap, inbox_,
+           [](Inbox& in, const std::shared_ptr<const msg::OccupancyMap>& m) { in.map.put(m); }));
 }
 
 void BackendBridge::subscribeOverlays(Backend& backend) {
@@ -154,6 +163,8 @@ BridgeFrame BackendBridge::take() {
   frame.wheelchair_particles = inbox_->wheelchair_particles.take();
   frame.face_particles = inbox_->face_particles.take();
   frame.follow = inbox_->follow.take();
+  frame.map_pose = inbox_->map_pose.take();
+  frame.map = inbox_->map.take();
   frame.face = inbox_->face.take();
   frame.gesture = inbox_->gesture.take();
   frame.obstacle = inbox_->obstacle.take();

@@ -11,6 +11,7 @@
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/operation_msgs.h"
 #include "backend/msgs/sensor_msgs.h"
+#include "backend/msgs/slam_msgs.h"
 #include "backend/runtime/subscription.h"
 #include "gui/latest_slot.h"
 
@@ -36,6 +37,8 @@ struct BridgeFrame {
   std::shared_ptr<const msg::ParticleSet> wheelchair_particles;
   std::shared_ptr<const msg::ParticleSet> face_particles;
   std::shared_ptr<const msg::FollowState> follow;
+  std::shared_ptr<const msg::MapPose> map_pose;  // the newest map <- odom
+  std::shared_ptr<const msg::OccupancyMap> map;  // 1 Hz
   // For the camera overlays (with the wheelchair and particles above).
   std::shared_ptr<const msg::FaceEstimate> face;
   std::shared_ptr<const msg::Gesture> gesture;
@@ -65,7 +68,8 @@ class BackendBridge {
   struct Inbox;  // defined in the .cpp: the slots and queues the callbacks fill
 
  private:
-  // The 3D scene's topics (people, wheelchair, particles, follow state).
+  // The 3D scene's topics (people, wheelchair, particles, follow state, SLAM
+  // pose and map).
   void subscribeScene(Backend& backend);
   // The escort estimates only the camera overlays draw (face, gesture, obstacle).
   void subscribeOverlays(Backend& backend);

@@ -108,6 +108,11 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
 
 ConsoleController::~ConsoleController() = default;
 
+void ConsoleController::setRemote(bool remote) {
+  remote_ = remote;
+  window_.enrollmentPanel()->setDeleteByIdVisible(remote);
+}
+
 void ConsoleController::startRefresh(int period_ms) {
   timer_.setTimerType(Qt::PreciseTimer);
   timer_.start(period_ms);

@@ -52,7 +52,9 @@ class ConsoleController : public QObject {
   // Operating a remote robot: the first motion command asks the operator to
   // confirm, and a lost link (the mirror's connection_lost event) freezes the
   // views under a banner and disables the command pad until it returns.
-  void setRemote(bool remote) { remote_ = remote; }
+  // The enrollment panel offers deleting users by id (the enrolled users
+  // table cannot list a remote robot's store).
+  void setRemote(bool remote);
   // Replaces the confirmation dialog (tests); returns whether to send.
   void setMotionConfirmation(std::function<bool(const QString& kind)> confirm) {
     confirm_motion_ = std::move(confirm);

@@ -28,6 +28,7 @@
 #include "widgets/parameter_panel.h"
 #include "widgets/recognition_view.h"
 #include "widgets/scene3d_view.h"
+#include "widgets/session_comparison_view.h"
 #include "widgets/simulation_controls.h"
 #include "widgets/timeline_widget.h"
 
@@ -36,7 +37,8 @@ namespace {
 
 constexpr char kGeometryKey[] = "layout/geometry";
 constexpr char kStateKey[] = "layout/state";
-constexpr int kLayoutVersion = 4;  // bump when docks are added or renamed
+constexpr int kLayoutVersion = 5;       // bump when docks are added or renamed
+constexpr int kComparisonHeight = 300;  // px, the re-run comparison dock when first shown
 
 }  // namespace
 
@@ -57,7 +59,8 @@ MainWindow::MainWindow(QWidget* parent)
       enrollment_(new widgets::EnrollmentPanel(this)),
       users_(new widgets::EnrolledUsersPanel(this)),
       timeline_(new widgets::TimelineWidget(this)),
-      simulation_(new widgets::SimulationControls(this)) {
+      simulation_(new widgets::SimulationControls(this)),
+      comparison_(new widgets::SessionComparisonView(this)) {
   setObjectName("attendantMainWindow");
   setWindowTitle(tr("Attendant console"));
   setDockNestingEnabled(true);
@@ -129,6 +132,13 @@ MainWindow::MainWindow(QWidget* parent)
   timeline_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, timeline_dock_, Qt::Vertical);
   timeline_dock_->hide();
+  // Above the timeline, across the width: a side-by-side table needs it.
+  comparison_dock_ = new QDockWidget(tr("Re-run comparison"), this);
+  comparison_dock_->setObjectName("comparisonDock");
+  comparison_dock_->setWidget(comparison_);
+  comparison_->setObjectName("sessionComparison");
+  addDockWidget(Qt::BottomDockWidgetArea, comparison_dock_, Qt::Vertical);
+  comparison_dock_->hide();
 
   auto* simulation_bar = addToolBar(tr("Simulation"));
   simulation_bar->setObjectName("simulationToolBar");
@@ -176,6 +186,12 @@ void MainWindow::buildMenus() {
   record_->setObjectName("recordAction");
   record_->setCheckable(true);
   record_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  rerun_ = file->addAction(tr("Re-run with current &parameters\u2026"));
+  rerun_->setObjectName("rerunAction");
+  rerun_->setToolTip(
+      tr("Run the session's sensors through the stages again with the parameter panel's values "
+         "and compare the events with the recorded ones"));
+  rerun_->setEnabled(false);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
@@ -216,6 +232,7 @@ void MainWindow::useLayoutSettings(QSettings* settings) {
   restored_ = restoreState(state, kLayoutVersion);
   if (!restored_) resetLayout();
   timeline_dock_->setVisible(review_);  // a layout saved while reviewing
+  comparison_dock_->setVisible(review_ && comparison_shown_);
 }
 
 void MainWindow::resetLayout() {
@@ -226,6 +243,8 @@ void MainWindow::resetLayout() {
   restoreState(default_state_, kLayoutVersion);
   timeline_dock_->setFloating(false);
   timeline_dock_->setVisible(review_);
+  comparison_dock_->setFloating(false);
+  comparison_dock_->setVisible(review_ && comparison_shown_);
   if (!shown_behavior_.isEmpty()) showViewsFor(shown_behavior_);
   statusBar()->showMessage(tr("layout reset"), 3000);
 }
@@ -247,12 +266,25 @@ void MainWindow::setReviewMode(bool review) {
   review_ = review;
   timeline_dock_->setVisible(review);
   record_->setEnabled(!review);
+  rerun_->setEnabled(review);
+  if (!review) comparison_dock_->hide();
   // Enrollment captures the person in front of a live camera; a replayed
   // session has no one to capture (its user model is fixed by the recording).
   enrollment_->setEnabled(!review);
   enrollment_->setToolTip(review ? tr("Enrollment needs a live robot or the simulator, not a "
                                       "recorded session")
                                  : QString());
+}
+
+void MainWindow::showComparison() {
+  const bool first = !comparison_shown_;
+  comparison_shown_ = true;
+  comparison_dock_->show();
+  comparison_dock_->raise();
+  // Room for a dozen rows the first time; later the operator's size stays.
+  if (first && !comparison_dock_->isFloating()) {
+    resizeDocks({comparison_dock_}, {kComparisonHeight}, Qt::Vertical);
+  }
 }
 
 void MainWindow::showViewsFor(const QString& behavior) {

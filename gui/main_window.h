@@ -25,6 +25,7 @@ class MembershipPanel;
 class ParameterPanel;
 class RecognitionView;
 class Scene3dView;
+class SessionComparisonView;
 class SimulationControls;
 class TimelineWidget;
 }  // namespace attendant::widgets
@@ -81,6 +82,12 @@ class MainWindow : public QMainWindow {
   // Reviewing a recorded session: shows the timeline dock (also after Reset
   // layout) and disables recording.
   void setReviewMode(bool review);
+  // File > Re-run with current parameters (review only; SessionReview acts on it).
+  QAction* rerunAction() const { return rerun_; }
+  // A re-run's events beside the original's: a dock hidden until a
+  // comparison is shown (review only).
+  widgets::SessionComparisonView* comparisonView() const { return comparison_; }
+  void showComparison();
 
  signals:
   void pauseToggled(bool paused);
@@ -112,10 +119,14 @@ class MainWindow : public QMainWindow {
   widgets::TimelineWidget* timeline_;
   widgets::SimulationControls* simulation_;
   QDockWidget* timeline_dock_ = nullptr;  // not in docks_: hidden for live runs
+  widgets::SessionComparisonView* comparison_;
+  QDockWidget* comparison_dock_ = nullptr;  // not in docks_: hidden until a re-run is compared
+  bool comparison_shown_ = false;
   QAction* pause_ = nullptr;
   QAction* step_ = nullptr;
   QAction* restart_ = nullptr;
   QAction* record_ = nullptr;
+  QAction* rerun_ = nullptr;
   bool review_ = false;
   QString shown_behavior_;  // the last one shown, for Reset layout
   QList<QDockWidget*> docks_;

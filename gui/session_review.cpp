@@ -1,8 +1,10 @@
 #include "gui/session_review.h"
 
+#include <QAction>
 #include <QStatusBar>
 #include <QToolButton>
 #include <algorithm>
+#include <set>
 
 #include "backend/io/session/mcap_reader.h"
 #include "backend/io/session/message_decoder.h"
@@ -10,10 +12,15 @@
 #include "backend/runtime/backend.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "gui/parameter_adapter.h"
 #include "gui/qt_text.h"
+#include "gui/session_comparison_adapter.h"
+#include "gui/session_rerun.h"
 #include "gui/status_adapters.h"
 #include "widgets/command_pad.h"
 #include "widgets/event_log_view.h"
+#include "widgets/parameter_panel.h"
+#include "widgets/session_comparison_view.h"
 #include "widgets/timeline_widget.h"
 
 namespace attendant::gui {
@@ -90,9 +97,16 @@ SessionReview::SessionReview(Backend& backend, ConsoleController& controller, Ma
   connect(timeline, &widgets::TimelineWidget::speedChanged, this, &SessionReview::setSpeed);
   connect(window_.eventLog(), &widgets::EventLogView::entryActivated, this, &SessionReview::seek);
   connect(&timer_, &QTimer::timeout, this, &SessionReview::poll);
+  connect(window_.rerunAction(), &QAction::triggered, this, [this] {
+    const Status started = rerunWithCurrentParameters();
+    if (!started.isOk()) report(qs(started.message()));
+  });
+  connect(window_.comparisonView(), &widgets::SessionComparisonView::timeRequested, this,
+          &SessionReview::seek);
 }
 
 SessionReview::~SessionReview() {
+  rerun_.reset();  // cancels and joins a re-run still going
   timer_.stop();
   if (backend_.running()) backend_.stop();
 }
@@ -100,6 +114,9 @@ SessionReview::~SessionReview() {
 Status SessionReview::open(const std::string& session_path) {
   auto entries = readSessionEvents(session_path);
   if (!entries.isOk()) return entries.status();
+  session_path_ = session_path;
+  events_ = entries.value();
+  opened_config_ = backend_.config();
   controller_.setSessionEventLog(true);
   widgets::EventLogView* log = window_.eventLog();
   log->clear();
@@ -120,6 +137,14 @@ Status SessionReview::open(const std::string& session_path) {
   timeline->track()->setEnabled(can_seek_);
   // Viewing runs no behaviour: a command would reach nothing.
   window_.commandPad()->setEnabled(!can_seek_);
+  if (backend_.everyParameterEditable()) {
+    // No stage runs while viewing: every parameter may change, for a re-run.
+    QVector<widgets::ParameterInfo> infos = parameterInfos(backend_.config());
+    for (widgets::ParameterInfo& info : infos) info.live = true;
+    window_.parameterPanel()->setParameters(infos);
+    window_.parameterPanel()->setToolTip(
+        tr("Viewing a recording: changes take effect in File > Re-run with current parameters"));
+  }
   controller_.refresh();
   timeline->setCurrentTime(backend_.now().toSeconds());
   timer_.start(kPollMs);
@@ -187,6 +212,73 @@ void SessionReview::poll() {
     window_.timeline()->setPlaying(false);
     report(tr("end of the session"));
   }
+}
+
+bool SessionReview::rerunning() const { return rerun_ && rerun_->running(); }
+
+QString SessionReview::changedParameters() const {
+  const Config now = backend_.config();
+  std::set<std::string> keys;
+  for (const auto& [key, value] : opened_config_.overrides()) keys.insert(key);
+  for (const auto& [key, value] : now.overrides()) keys.insert(key);
+  QStringList changes;
+  for (const std::string& key : keys) {
+    const ParamValue& before = opened_config_.get(key);
+    const ParamValue& after = now.get(key);
+    if (before == after) continue;
+    changes.append(QString("%1 %2 \u2192 %3")
+                       .arg(qs(key), qs(formatParamValue(before)), qs(formatParamValue(after))));
+  }
+  return changes.join(", ");
+}
+
+Status SessionReview::rerunWithCurrentParameters() {
+  if (session_path_.empty()) return failedPrecondition("no session is open to re-run");
+  if (rerunning()) return failedPrecondition("a re-run is already going");
+  if (!scratch_) {
+    scratch_ = std::make_unique<QTemporaryDir>();
+    if (!scratch_->isValid()) {
+      const QString why = scratch_->errorString();
+      scratch_.reset();
+      return failedPrecondition("no scratch folder for the re-run: " + why.toStdString());
+    }
+  }
+  if (!rerun_) {
+    rerun_ = std::make_unique<SessionRerun>();
+    connect(rerun_.get(), &SessionRerun::progressed, this, [this](double fraction) {
+      window_.statusBar()->showMessage(
+          tr("re-running the session\u2026 %1 %").arg(static_cast<int>(100 * fraction)));
+    });
+    connect(rerun_.get(), &SessionRerun::finished, this, &SessionReview::onRerunFinished);
+  }
+  ++reruns_;
+  const QString path = scratch_->filePath(QString("rerun_%1.mcap").arg(reruns_));
+  rerun_changes_ = changedParameters();
+  const Status started =
+      rerun_->start(session_path_, backend_.config(), backend_.seed(), path.toStdString());
+  if (!started.isOk()) return started;
+  window_.rerunAction()->setEnabled(false);
+  window_.statusBar()->showMessage(tr("re-running the session\u2026"));
+  return Status::ok();
+}
+
+void SessionReview::onRerunFinished(bool ok, const QString& message) {
+  window_.rerunAction()->setEnabled(true);
+  if (!ok) {
+    report(tr("re-run failed: %1").arg(message));
+    emit rerunCompared(false);
+    return;
+  }
+  widgets::SessionComparisonView* view = window_.comparisonView();
+  view->setComparison(tr("original"), tr("re-run"), comparisonRows(events_, rerun_->events()));
+  view->setNote(rerun_changes_.isEmpty()
+                    ? tr("Re-run with the parameters the session was opened with")
+                    : tr("Re-run with %1").arg(rerun_changes_));
+  view->setToolTip(tr("the re-run is recorded in %1 (removed when the console closes)")
+                       .arg(rerun_->outputPath()));
+  window_.showComparison();
+  report(view->summaryText());
+  emit rerunCompared(true);
 }
 
 void SessionReview::report(const QString& message) {

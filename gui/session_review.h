@@ -1,14 +1,20 @@
 // Reviewing a recorded session in the console: the timeline's play/pause,
 // frame steps, speed and scrubbing drive the replaying backend, and the
 // event log holds every event of the session (read from the file up
-// front), so activating one seeks there.
+// front), so activating one seeks there. File > Re-run with current
+// parameters runs the session's sensors through the stages again with the
+// parameter panel's values (SessionRerun, off the GUI thread, into a
+// scratch MCAP) and shows its events beside the recorded ones.
 #pragma once
 
 #include <QObject>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QVector>
+#include <memory>
 #include <string>
 
+#include "backend/core/config/config.h"
 #include "backend/core/status.h"
 #include "widgets/event_entry.h"
 
@@ -20,6 +26,7 @@ namespace attendant::gui {
 
 class ConsoleController;
 class MainWindow;
+class SessionRerun;
 
 // The events, speech and behaviour-state transitions recorded in a session,
 // in time order, as event-log rows. State transitions are derived from
@@ -50,7 +57,21 @@ class SessionReview : public QObject {
   // Seeking is possible (view mode); a re-run only plays forward.
   bool canSeek() const { return can_seek_; }
 
+  // Starts re-running the opened session with the config in force (the
+  // recorded one with the parameter panel's edits); the comparison dock
+  // shows the outcome when it is done. Refused while one is going.
+  Status rerunWithCurrentParameters();
+  bool rerunning() const;
+  // The parameters the re-run changes from those the session was opened
+  // with: "attitude.threshold 2.5 → 0.5"; empty when none.
+  QString changedParameters() const;
+
+ signals:
+  // The comparison of the last re-run is shown (or it failed: !ok).
+  void rerunCompared(bool ok);
+
  private:
+  void onRerunFinished(bool ok, const QString& message);
   void poll();
   void report(const QString& message);
   // Stops real-time playback (if any) and drains what it published.
@@ -63,6 +84,13 @@ class SessionReview : public QObject {
   double speed_ = 1.0;
   bool playing_ = false;
   bool can_seek_ = true;
+  std::string session_path_;
+  QVector<widgets::EventEntry> events_;  // the session's, as read by open()
+  Config opened_config_;                 // the config in force when the session was opened
+  std::unique_ptr<SessionRerun> rerun_;
+  std::unique_ptr<QTemporaryDir> scratch_;  // the re-runs' files, removed with the review
+  int reruns_ = 0;
+  QString rerun_changes_;  // changedParameters() when the running re-run started
 };
 
 }  // namespace attendant::gui

@@ -23,6 +23,8 @@ add_library(attendant_widgets STATIC
   parameter_validation.cpp
   recognition_view.cpp
   scene3d_view.cpp
+  score_distribution_view.cpp
+  session_comparison_view.cpp
   simulation_controls.cpp
   state_diagram.cpp
   time_series_plot.cpp

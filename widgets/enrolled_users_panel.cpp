@@ -43,8 +43,14 @@ EnrolledUsersPanel::EnrolledUsersPanel(QWidget* parent)
   table_->verticalHeader()->hide();
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  // The short columns as wide as their content, the name and the date
+  // sharing (and eliding in) what is left, so Dress stays in view at the
+  // dock's default width; the date's tooltip has it whole.
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setSectionResizeMode(kName, QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(kCreated, QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->horizontalHeader()->setMinimumSectionSize(36);
   note_->setObjectName("enrolledUsersNote");
   note_->setWordWrap(true);
   note_->hide();
@@ -86,6 +92,7 @@ void EnrolledUsersPanel::setUsers(const QVector<EnrolledUserRow>& users) {
     table_->setItem(row, kId, cell(QString::number(u.id), true));
     table_->setItem(row, kName, cell(u.name));
     table_->setItem(row, kCreated, cell(u.created));
+    table_->item(row, kCreated)->setToolTip(u.created);
     table_->setItem(row, kConsent, cell(yesNo(u.consent)));
     table_->setItem(row, kSamples,
                     cell(QString("%1 / %2").arg(u.face_samples).arg(u.skeleton_samples), true));

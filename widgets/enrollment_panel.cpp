@@ -49,7 +49,11 @@ EnrollmentPanel::EnrollmentPanel(QWidget* parent)
       progress_bar_(new QProgressBar(this)),
       feedback_(new QLabel(this)),
       result_(new QLabel(this)),
+      validation_(new QGroupBox(tr("Validation scores"), this)),
+      face_distribution_(new ScoreDistributionView(validation_)),
+      body_distribution_(new ScoreDistributionView(validation_)),
       reply_(new QLabel(tr("no request sent yet"), this)),
+      delete_box_(new QGroupBox(tr("Delete an enrolled user of the robot"), this)),
       delete_id_(new QLineEdit(this)),
       delete_(new QPushButton(tr("Delete\u2026"), this)) {
   auto* layout = new QVBoxLayout(this);
@@ -98,19 +102,28 @@ EnrollmentPanel::EnrollmentPanel(QWidget* parent)
   capture_layout->addWidget(result_);
   layout->addWidget(capture);
 
+  validation_->setObjectName("enrollValidation");
+  face_distribution_->setObjectName("enrollFaceScores");
+  body_distribution_->setObjectName("enrollBodyScores");
+  auto* validation_layout = new QVBoxLayout(validation_);
+  validation_layout->addWidget(face_distribution_);
+  validation_layout->addWidget(body_distribution_);
+  layout->addWidget(validation_);
+
   reply_->setObjectName("enrollReply");
   reply_->setWordWrap(true);
   reply_->setTextFormat(Qt::RichText);
   layout->addWidget(reply_);
 
-  auto* users = new QGroupBox(tr("Delete an enrolled user"), this);
-  auto* users_layout = new QHBoxLayout(users);
+  delete_box_->setObjectName("enrollDeleteBox");
+  auto* users_layout = new QHBoxLayout(delete_box_);
   delete_id_->setObjectName("enrollDeleteId");
   delete_id_->setPlaceholderText(tr("user id or name"));
   delete_->setObjectName("enrollDelete");
   users_layout->addWidget(delete_id_, 1);
   users_layout->addWidget(delete_);
-  layout->addWidget(users);
+  layout->addWidget(delete_box_);
+  delete_box_->hide();
   layout->addStretch(1);
 
   // Consent is given for the person named: another name needs it again.
@@ -166,12 +179,17 @@ void EnrollmentPanel::setProgress(const EnrollmentProgress& progress) {
                         "validation: %2; upper body FAR %3, FRR %4")
                          .arg(stored.toHtmlEscaped(), face, percent(progress.body_far),
                               percent(progress.body_frr)));
+    face_distribution_->setDistribution(progress.face_distribution);
+    body_distribution_->setDistribution(progress.body_distribution);
+    // No face model, no face scores: an empty plot would only take room.
+    face_distribution_->setVisible(progress.face_samples > 0);
   } else if (progress.state == State::kFailed) {
     result_->setText(
         tr("<b style='color:#ff8a80'>failed</b>: %1").arg(progress.detail.toHtmlEscaped()));
   } else {
     result_->clear();
   }
+  validation_->setVisible(progress.state == State::kDone);
   refreshButtons();
 }
 
@@ -205,6 +223,10 @@ void EnrollmentPanel::refreshButtons() {
   cancel_->setEnabled(connected_ && progress_.state == State::kCapturing);
   delete_->setEnabled(connected_ && !delete_id_->text().trimmed().isEmpty());
 }
+
+void EnrollmentPanel::setDeleteByIdVisible(bool visible) { delete_box_->setVisible(visible); }
+
+bool EnrollmentPanel::deleteByIdVisible() const { return !delete_box_->isHidden(); }
 
 void EnrollmentPanel::setPickedBody(quint32 body_id) {
   picked_body_ = body_id;

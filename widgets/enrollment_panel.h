@@ -1,8 +1,9 @@
 // Enrolling a person from the console: who (the person clicked in the camera
 // view, else the one nearest the camera's axis), a name, their consent, Start
 // and Cancel, the capture's progress with live quality feedback (samples so
-// far, the last rejection), the validation result when training is done,
-// and deleting an enrolled user by id after a confirmation. Plain data in
+// far, the last rejection), the validation result when training is done
+// (FAR/FRR and the genuine/impostor score distributions behind them), and
+// deleting an enrolled user by id after a confirmation. Plain data in
 // (EnrollmentProgress), requests out (signals); the panel sends nothing
 // itself.
 #pragma once
@@ -11,7 +12,10 @@
 #include <QWidget>
 #include <functional>
 
+#include "widgets/score_distribution_view.h"
+
 class QCheckBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -34,6 +38,9 @@ struct EnrollmentProgress {
   double face_frr = 0.0;  // validation false rejection rate, [0, 1]
   double body_far = 0.0;
   double body_frr = 0.0;
+  // The validation scores the rates came from (DONE); empty when none.
+  ScoreDistribution face_distribution;
+  ScoreDistribution body_distribution;
   qint64 user_id = 0;  // the store's id; 0 when the user was not stored
   QString detail;      // the outcome or the reason of a failure
 };
@@ -55,6 +62,11 @@ class EnrollmentPanel : public QWidget {
   void setPickedBody(quint32 body_id);
   quint32 pickedBody() const { return picked_body_; }
   QString pickedText() const;
+  // The delete-by-id box: only for a remote robot, whose users the enrolled
+  // users table cannot list (that table deletes everywhere else). Hidden
+  // by default.
+  void setDeleteByIdVisible(bool visible);
+  bool deleteByIdVisible() const;
   // Replaces the delete confirmation dialog (tests); returns whether to delete.
   void setDeleteConfirmation(std::function<bool(const QString& question)> confirm) {
     confirm_delete_ = std::move(confirm);
@@ -68,6 +80,10 @@ class EnrollmentPanel : public QWidget {
   QLineEdit* deleteEdit() const { return delete_id_; }
   QPushButton* deleteButton() const { return delete_; }
   QProgressBar* progressBar() const { return progress_bar_; }
+  // The validation score distributions, shown once training is done.
+  QGroupBox* validationBox() const { return validation_; }
+  ScoreDistributionView* faceDistributionView() const { return face_distribution_; }
+  ScoreDistributionView* bodyDistributionView() const { return body_distribution_; }
   QString stateText() const;
   QString feedbackText() const;
   QString resultText() const;
@@ -94,7 +110,11 @@ class EnrollmentPanel : public QWidget {
   QProgressBar* progress_bar_;
   QLabel* feedback_;
   QLabel* result_;
+  QGroupBox* validation_;
+  ScoreDistributionView* face_distribution_;
+  ScoreDistributionView* body_distribution_;
   QLabel* reply_;
+  QGroupBox* delete_box_;
   QLineEdit* delete_id_;
   QPushButton* delete_;
   EnrollmentProgress progress_;

@@ -13,6 +13,22 @@ int count(std::uint32_t value, const char* field) {
   return static_cast<int>(value);
 }
 
+void toProto(const ValidationScores& in, ::attendant::ValidationScores* out) {
+  out->mutable_genuine()->Add(in.genuine.begin(), in.genuine.end());
+  out->mutable_impostor()->Add(in.impostor.begin(), in.impostor.end());
+  out->set_threshold(in.threshold);
+  out->set_accept_below(in.accept_below);
+}
+
+ValidationScores fromProto(const ::attendant::ValidationScores& in) {
+  ValidationScores out;
+  out.genuine.assign(in.genuine().begin(), in.genuine().end());
+  out.impostor.assign(in.impostor().begin(), in.impostor().end());
+  out.threshold = in.threshold();
+  out.accept_below = in.accept_below();
+  return out;
+}
+
 }  // namespace
 
 const char* enrollmentStateName(EnrollmentStatus::State state) {
@@ -49,6 +65,8 @@ void toProto(const EnrollmentStatus& in, ::attendant::EnrollmentStatus* out) {
   out->set_body_frr(in.body_frr);
   out->set_user_id(in.user_id);
   out->set_detail(in.detail);
+  toProto(in.face_scores, out->mutable_face_scores());
+  toProto(in.body_scores, out->mutable_body_scores());
 }
 
 EnrollmentStatus fromProto(const ::attendant::EnrollmentStatus& in) {
@@ -73,6 +91,8 @@ EnrollmentStatus fromProto(const ::attendant::EnrollmentStatus& in) {
   out.body_frr = in.body_frr();
   out.user_id = in.user_id();
   out.detail = in.detail();
+  out.face_scores = fromProto(in.face_scores());
+  out.body_scores = fromProto(in.body_scores());
   return out;
 }
 

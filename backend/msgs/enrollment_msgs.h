@@ -3,12 +3,25 @@
 // proto/attendant/enrollment.proto.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "backend/msgs/header.h"
 
 namespace attendant::msg {
+
+// The validation scores of one modality, for drawing their distributions:
+// what the FAR/FRR beside them were counted from. At most
+// kMaxValidationScores each; a producer with more keeps an even subsample.
+struct ValidationScores {
+  static constexpr std::size_t kMaxValidationScores = 256;
+  std::vector<double> genuine;   // 1, the user's held-out samples
+  std::vector<double> impostor;  // 1, held-out samples of other people
+  double threshold = 0.0;        // 1, the acceptance threshold
+  bool accept_below = false;     // accepted at or below (a distance), else at or above
+};
 
 struct EnrollmentStatus {
   enum class State { kIdle = 0, kCapturing = 1, kTraining = 2, kDone = 3, kFailed = 4 };
@@ -23,11 +36,13 @@ struct EnrollmentStatus {
   std::string last_rejection;
   int face_samples = 0;
   int skeleton_samples = 0;
-  double face_far = 0.0;     // 1
-  double face_frr = 0.0;     // 1
-  double body_far = 0.0;     // 1
-  double body_frr = 0.0;     // 1
-  std::int64_t user_id = 0;  // enrollment store id; 0 when not stored
+  double face_far = 0.0;         // 1
+  double face_frr = 0.0;         // 1
+  double body_far = 0.0;         // 1
+  double body_frr = 0.0;         // 1
+  ValidationScores face_scores;  // DONE only; face: normalised distance
+  ValidationScores body_scores;  // DONE only; upper body: similarity
+  std::int64_t user_id = 0;      // enrollment store id; 0 when not stored
   std::string detail;
 };
 

@@ -180,6 +180,8 @@ Status Backend::restart(const std::string& scenario_path, std::optional<std::uin
   pipeline_ = std::move(run.value().pipeline);
   seed_ = used_seed;
   scenario_path_ = path;
+  // /diagnostics reports the new run's drops, not the sum over runs.
+  bus_->resetDrops();
   return Status::ok();
 }
 
@@ -215,11 +217,16 @@ std::uint64_t Backend::sendCommand(msg::CommandKind kind, msg::CommandSource sou
   return commands_->submit(std::move(command));
 }
 
+bool Backend::everyParameterEditable() const {
+  const auto* session = dynamic_cast<const session::SessionSource*>(source_.get());
+  return session != nullptr && session->mode() == session::ReplayMode::kView;
+}
+
 Status Backend::setParameter(const std::string& key, const std::string& value_text) {
   {
     std::lock_guard<std::mutex> lock(config_mutex_);
     const ParamSpec* spec = config_.schema().find(key);
-    if (spec != nullptr && !spec->live) {
+    if (spec != nullptr && !spec->live && !everyParameterEditable()) {
       return failedPrecondition("parameter '" + key +
                                 "' cannot change while running; set it in a config file or with "
                                 "--set before start");

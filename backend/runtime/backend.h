@@ -102,8 +102,12 @@ class Backend {
                             const std::string& issuer, const std::string& argument = {});
 
   // Validates and applies one parameter live. Parameters marked not live are
-  // refused while the backend runs.
+  // refused while the backend runs, except when it views a recorded session:
+  // viewing runs no stage, so every change there is only for a re-run of it
+  // (everyParameterEditable()).
   Status setParameter(const std::string& key, const std::string& value_text);
+  // Viewing a recorded session (replay view mode): no stage reads the config.
+  bool everyParameterEditable() const;
   Config config() const;
 
   // The users of the enrollment store in force (enrollment.store_path),

@@ -1,5 +1,7 @@
 #include "backend/runtime/bus.h"
 
+#include <algorithm>
+
 namespace attendant {
 
 const TopicInfo& Bus::infoFor(std::string_view name, const std::type_info& type) const {
@@ -73,6 +75,16 @@ std::uint64_t Bus::publishedCount(const std::string& topic) const {
   std::lock_guard<std::mutex> lock(registry_->mutex);
   const auto it = registry_->published.find(topic);
   return it == registry_->published.end() ? 0 : it->second;
+}
+
+void Bus::resetDrops() {
+  std::lock_guard<std::mutex> lock(registry_->mutex);
+  auto& sources = registry_->drop_sources;
+  // The registry's is the last reference once the mailbox is destroyed.
+  sources.erase(std::remove_if(sources.begin(), sources.end(),
+                               [](const DropSource& s) { return s.counter.use_count() == 1; }),
+                sources.end());
+  for (const auto& source : sources) source.counter->store(0);
 }
 
 std::vector<msg::TopicDrops> Bus::drops() const {

@@ -89,6 +89,9 @@ class Bus {
   std::uint64_t publishedCount(const std::string& topic) const;
   // Drops per topic, summed over its mailboxes, for /diagnostics.
   std::vector<msg::TopicDrops> drops() const;
+  // Counts drops from zero again and forgets the counters of mailboxes
+  // that are gone (a new run: Backend::restart).
+  void resetDrops();
 
  private:
   struct Subscriber {

@@ -12,6 +12,7 @@ attendant_test(test_console
     parameter_adapter_test.cpp
     scene_adapter_test.cpp
     session_review_test.cpp
+    session_rerun_test.cpp
     simulation_controller_test.cpp
     skeleton_overlay_test.cpp
   DEPENDS attendant_gui_lib attendant_qt_test_app Qt5::Test

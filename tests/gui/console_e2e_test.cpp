@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QGroupBox>
 #include <QLineEdit>
 #include <QPixmap>
 #include <QProgressBar>
@@ -292,6 +293,29 @@ TEST_F(ConsoleTest, EnrollsThePersonInFrontOfTheCameraFromThePanel) {
       << result.toStdString();
   EXPECT_TRUE(result.contains("upper body FAR")) << result.toStdString();
   EXPECT_FALSE(panel->startButton()->isEnabled()) << "the consent was used up";
+  // The validation score distributions the rates came from are drawn.
+  ASSERT_TRUE(panel->validationBox()->isVisible());
+  widgets::ScoreDistributionView* body = panel->bodyDistributionView();
+  ASSERT_TRUE(body->isVisible());
+  // A 30-frame capture may hold out no whole window of the user's own (no
+  // genuine body score); the background always gives impostors, capped.
+  EXPECT_FALSE(status->body_scores.impostor.empty());
+  EXPECT_LE(status->body_scores.impostor.size(), msg::ValidationScores::kMaxValidationScores);
+  EXPECT_EQ(body->distribution().genuine.size(),
+            static_cast<int>(status->body_scores.genuine.size()));
+  EXPECT_EQ(body->distribution().impostor.size(),
+            static_cast<int>(status->body_scores.impostor.size()));
+  EXPECT_DOUBLE_EQ(body->distribution().threshold, status->body_scores.threshold);
+  int binned = 0;
+  for (int c : body->impostorCounts()) binned += c;
+  EXPECT_EQ(binned, body->distribution().impostor.size());
+  const bool had_faces = status->face_samples > 0;
+  EXPECT_EQ(panel->faceDistributionView()->isVisible(), had_faces);
+  if (had_faces) {
+    EXPECT_EQ(panel->faceDistributionView()->distribution().impostor.size(),
+              static_cast<int>(status->face_scores.impostor.size()));
+    EXPECT_TRUE(panel->faceDistributionView()->distribution().accept_below);
+  }
   saveScreenshot(panel, "enrollment");
 }
 

@@ -22,6 +22,7 @@
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/behavior_view.h"
 #include "widgets/command_pad.h"
+#include "widgets/enrollment_panel.h"
 #include "widgets/parameter_panel.h"
 
 namespace attendant::gui {
@@ -136,6 +137,8 @@ class RemoteConsoleTest : public ::testing::Test {
 };
 
 TEST_F(RemoteConsoleTest, OperatesTheRobotAndFreezesWhenTheLinkDrops) {
+  // The robot's users cannot be listed from here: deleting goes by id.
+  EXPECT_TRUE(window_->enrollmentPanel()->deleteByIdVisible());
   widgets::CommandPad* pad = window_->commandPad();
   ASSERT_TRUE(refreshUntil([&] {
     return window_->behaviorView()->currentState() == "waiting_for_instruction" &&

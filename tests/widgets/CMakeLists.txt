@@ -16,10 +16,14 @@ attendant_test(test_widgets
     behavior_view_test.cpp
     membership_panel_test.cpp
     recognition_view_test.cpp
+    score_distribution_view_test.cpp
+    session_comparison_view_test.cpp
     simulation_controls_test.cpp
     timeline_widget_test.cpp
   DEPENDS attendant_widgets attendant_qt_test_app Qt5::Test
   LABELS gui)
+target_compile_definitions(test_widgets PRIVATE
+  ATTENDANT_SCREENSHOT_DIR="${PROJECT_BINARY_DIR}/screenshots")
 
 # The VTK scene view: its own binary, since it needs the X server (xvfb-run)
 # and VTK's surface format before the QApplication exists.

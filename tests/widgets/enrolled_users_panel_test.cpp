@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -33,6 +35,18 @@ TEST(EnrolledUsersPanelTest, ListsTheUsersOneRowEach) {
   EXPECT_FALSE(panel.deleteButton()->isEnabled());
   EXPECT_FALSE(panel.exportButton()->isEnabled());
   EXPECT_TRUE(panel.importButton()->isEnabled());
+
+  // At about the enrollment dock's default width every column is in view:
+  // the name column gives way, not Dress (the last).
+  panel.resize(440, 300);
+  panel.show();
+  QApplication::processEvents();
+  const QHeaderView* header = panel.table()->horizontalHeader();
+  EXPECT_LE(header->sectionViewportPosition(5) + header->sectionSize(5),
+            panel.table()->viewport()->width());
+  EXPECT_GE(header->sectionSize(5), header->fontMetrics().horizontalAdvance("Dress"));
+  EXPECT_GE(header->sectionSize(1), header->fontMetrics().horizontalAdvance("alice"));
+  EXPECT_EQ(panel.table()->item(0, 2)->toolTip(), "2026-12-21 04:10 UTC");
 
   // A new list keeps the selection by name.
   ASSERT_TRUE(panel.selectUser("bob"));

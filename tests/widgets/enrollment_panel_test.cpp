@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCheckBox>
+#include <QDir>
+#include <QGroupBox>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -130,7 +133,32 @@ TEST(EnrollmentPanelTest, ProgressAndQualityFeedbackFollowTheStatus) {
   done.body_far = 0.125;
   done.body_frr = 0.0;
   done.user_id = 4;
+  EXPECT_TRUE(panel.validationBox()->isHidden()) << "no scores before training ends";
+  done.face_distribution.genuine = {0.1, 0.2};
+  done.face_distribution.impostor = {0.7, 0.8, 0.9};
+  done.body_distribution.genuine = {0.9};
   panel.setProgress(done);
+  EXPECT_FALSE(panel.validationBox()->isHidden());
+  EXPECT_FALSE(panel.faceDistributionView()->isHidden());
+  EXPECT_EQ(panel.faceDistributionView()->distribution().impostor.size(), 3);
+  EXPECT_EQ(panel.bodyDistributionView()->distribution().genuine.size(), 1);
+  {
+    // A look at the whole panel after training, both modalities drawn.
+    EnrollmentProgress shown = done;
+    shown.face_distribution.title = "Face (FAR 0.0 %, FRR 5.0 %)";
+    shown.face_distribution.threshold = 0.42;
+    shown.face_distribution.accept_below = true;
+    shown.body_distribution.title = "Upper body (FAR 12.5 %, FRR 0.0 %)";
+    shown.body_distribution.genuine = {0.81, 0.86, 0.9, 0.93};
+    shown.body_distribution.impostor = {0.02, 0.04, 0.05, 0.1, 0.3, 0.62, 0.05, 0.01};
+    shown.body_distribution.threshold = 0.5;
+    panel.setProgress(shown);
+    panel.resize(440, 760);
+    QApplication::processEvents();
+    QDir().mkpath(ATTENDANT_SCREENSHOT_DIR);
+    EXPECT_TRUE(
+        panel.grab().save(QString(ATTENDANT_SCREENSHOT_DIR) + "/enrollment_panel_done.png"));
+  }
   EXPECT_TRUE(panel.feedbackText().contains("face samples 21"));
   const QString result = panel.resultText();
   EXPECT_TRUE(result.contains("enrolled")) << result.toStdString();
@@ -143,11 +171,13 @@ TEST(EnrollmentPanelTest, ProgressAndQualityFeedbackFollowTheStatus) {
   panel.setProgress(done);
   EXPECT_TRUE(panel.resultText().contains("no face samples")) << panel.resultText().toStdString();
   EXPECT_TRUE(panel.resultText().contains("FAR 12.5 %"));
+  EXPECT_TRUE(panel.faceDistributionView()->isHidden()) << "no face model, no face scores";
 
   EnrollmentProgress failed = capturing();
   failed.state = State::kFailed;
   failed.detail = "too few face samples (2 of 10)";
   panel.setProgress(failed);
+  EXPECT_TRUE(panel.validationBox()->isHidden());
   EXPECT_TRUE(panel.resultText().contains("failed"));
   EXPECT_TRUE(panel.resultText().contains("too few face samples"));
 
@@ -160,6 +190,11 @@ TEST(EnrollmentPanelTest, DeleteAsksForConfirmationFirst) {
   attendant::testing::qtTestApp();
   EnrollmentPanel panel;
   panel.show();
+  // The enrolled users table deletes; the id box is for a remote robot only.
+  EXPECT_FALSE(panel.deleteByIdVisible());
+  EXPECT_FALSE(panel.deleteEdit()->isVisible());
+  panel.setDeleteByIdVisible(true);
+  EXPECT_TRUE(panel.deleteEdit()->isVisible());
   QSignalSpy deletes(&panel, &EnrollmentPanel::deleteRequested);
   QStringList questions;
   bool answer = false;

@@ -41,20 +41,24 @@ void report(TopicDiff* diff, std::size_t max_reported, const std::string& line) 
   if (diff->lines.size() < max_reported) diff->lines.push_back(line);
 }
 
-void alignByPosition(const std::vector<std::string>& a, const std::vector<std::string>& b,
-                     std::size_t max_reported, TopicDiff* diff) {
-  const std::size_t n = std::max(a.size(), b.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool in_a = i < a.size();
-    const bool in_b = i < b.size();
-    if (in_a && in_b && a[i] == b[i]) continue;
-    if (in_a) report(diff, max_reported, "- a[" + std::to_string(i) + "] " + a[i]);
-    if (in_b) report(diff, max_reported, "+ b[" + std::to_string(i) + "] " + b[i]);
+std::vector<AlignedPair> alignByPosition(const std::vector<std::string>& a,
+                                         const std::vector<std::string>& b) {
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  std::vector<AlignedPair> out;
+  for (std::size_t i = 0; i < std::max(n, m); ++i) {
+    if (i < n && i < m && a[i] == b[i]) {
+      out.push_back({i, i});
+      continue;
+    }
+    if (i < n) out.push_back({i, std::nullopt});
+    if (i < m) out.push_back({std::nullopt, i});
   }
+  return out;
 }
 
-void alignByLcs(const std::vector<std::string>& a, const std::vector<std::string>& b,
-                std::size_t max_reported, TopicDiff* diff) {
+std::vector<AlignedPair> alignByLcs(const std::vector<std::string>& a,
+                                    const std::vector<std::string>& b) {
   const std::size_t n = a.size();
   const std::size_t m = b.size();
   // suffix[i][j]: LCS length of a[i..] and b[j..].
@@ -66,23 +70,28 @@ void alignByLcs(const std::vector<std::string>& a, const std::vector<std::string
                                       : std::max(suffix[at(i + 1, j)], suffix[at(i, j + 1)]);
     }
   }
+  std::vector<AlignedPair> out;
   std::size_t i = 0;
   std::size_t j = 0;
   while (i < n || j < m) {
     if (i < n && j < m && a[i] == b[j]) {
-      ++i;
-      ++j;
+      out.push_back({i++, j++});
     } else if (j == m || (i < n && suffix[at(i + 1, j)] >= suffix[at(i, j + 1)])) {
-      report(diff, max_reported, "- a[" + std::to_string(i) + "] " + a[i]);
-      ++i;
+      out.push_back({i++, std::nullopt});
     } else {
-      report(diff, max_reported, "+ b[" + std::to_string(j) + "] " + b[j]);
-      ++j;
+      out.push_back({std::nullopt, j++});
     }
   }
+  return out;
 }
 
 }  // namespace
+
+std::vector<AlignedPair> alignSequences(const std::vector<std::string>& a,
+                                        const std::vector<std::string>& b) {
+  if ((a.size() + 1) * (b.size() + 1) <= kMaxLcsCells) return alignByLcs(a, b);
+  return alignByPosition(a, b);
+}
 
 bool SessionDiff::identical() const {
   return std::all_of(topics.begin(), topics.end(),
@@ -101,10 +110,15 @@ Result<SessionDiff> diffSessions(const mcap::McapReader& a, const mcap::McapRead
     result.topic = topic;
     result.count_a = in_a.value().size();
     result.count_b = in_b.value().size();
-    if ((result.count_a + 1) * (result.count_b + 1) <= kMaxLcsCells) {
-      alignByLcs(in_a.value(), in_b.value(), options.max_reported, &result);
-    } else {
-      alignByPosition(in_a.value(), in_b.value(), options.max_reported, &result);
+    for (const AlignedPair& row : alignSequences(in_a.value(), in_b.value())) {
+      if (row.a && row.b) continue;
+      if (row.a) {
+        report(&result, options.max_reported,
+               "- a[" + std::to_string(*row.a) + "] " + in_a.value()[*row.a]);
+      } else {
+        report(&result, options.max_reported,
+               "+ b[" + std::to_string(*row.b) + "] " + in_b.value()[*row.b]);
+      }
     }
     diff.topics.push_back(std::move(result));
   }

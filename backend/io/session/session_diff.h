@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,19 @@ struct SessionDiff {
   std::vector<TopicDiff> topics;
   bool identical() const;
 };
+
+// One row of an alignment of two sequences: an element both have (a and b
+// set, equal), or one only one of them has.
+struct AlignedPair {
+  std::optional<std::size_t> a;
+  std::optional<std::size_t> b;
+};
+
+// Aligns `a` and `b` by longest common subsequence, in order: one extra
+// element shows as one unpaired row, not a shifted tail. Sequences whose
+// table would be too large (about 4 M cells) are aligned by position.
+std::vector<AlignedPair> alignSequences(const std::vector<std::string>& a,
+                                        const std::vector<std::string>& b);
 
 // Messages are compared by content in log-time order (text form of the
 // decoded protobuf), aligned by longest common subsequence so that one

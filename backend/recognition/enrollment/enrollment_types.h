@@ -24,11 +24,20 @@ struct EnrollmentSamples {
 
 // Validation of a trained user model on held-out data, per modality:
 // genuine = held-out samples of the user, impostor = held-out background.
+// The scores are kept only by a fresh training (a stored model's report
+// has the counts and rates alone).
 struct ModalityValidation {
   int genuine = 0;
   int impostor = 0;
   double far = 0.0;  // FP / (FP + TN)
   double frr = 0.0;  // FN / (FN + TP)
+  // The scores the rates were counted from, in scoring order, and the
+  // threshold they were decided at. Face: normalised distance, accepted at
+  // or below; body: similarity, accepted at or above. Both in [0, 1].
+  std::vector<double> genuine_scores;
+  std::vector<double> impostor_scores;
+  double threshold = 0.0;
+  bool accept_below = false;
 };
 
 struct EnrollmentReport {

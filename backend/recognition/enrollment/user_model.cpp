@@ -96,13 +96,19 @@ Result<std::unique_ptr<UserModel>> UserModel::train(const EnrollmentSamples& sam
     if (Status s = model->face_.train(train_faces, train_labels); !s.isOk()) return s;
     int false_rejects = 0;
     int false_accepts = 0;
+    out.face.threshold = options.face.accept_distance;
+    out.face.accept_below = true;
     for (const cv::Mat& f : genuine_faces) {
       auto score = model->face_.score(f, kUserFaceLabel);
-      if (score.isOk() && !score.value().accepted) ++false_rejects;
+      if (!score.isOk()) continue;
+      out.face.genuine_scores.push_back(score.value().normalised);
+      if (!score.value().accepted) ++false_rejects;
     }
     for (const cv::Mat& f : impostor_faces) {
       auto score = model->face_.score(f, kUserFaceLabel);
-      if (score.isOk() && score.value().accepted) ++false_accepts;
+      if (!score.isOk()) continue;
+      out.face.impostor_scores.push_back(score.value().normalised);
+      if (score.value().accepted) ++false_accepts;
     }
     out.face.genuine = static_cast<int>(genuine_faces.size());
     out.face.impostor = static_cast<int>(impostor_faces.size());
@@ -141,10 +147,13 @@ Result<std::unique_ptr<UserModel>> UserModel::train(const EnrollmentSamples& sam
   }
   int false_rejects = 0;
   int false_accepts = 0;
+  out.body.threshold = options.body.accept_similarity;
+  out.body.accept_below = false;
   for (const auto& block : user_held_out) {
     auto score = model->upper_.scoreWindow(pointers(block, 0, window));
     if (!score) continue;
     ++out.body.genuine;
+    out.body.genuine_scores.push_back(*score);
     if (*score < options.body.accept_similarity) ++false_rejects;
   }
   for (const auto* take : validation_takes) {
@@ -152,6 +161,7 @@ Result<std::unique_ptr<UserModel>> UserModel::train(const EnrollmentSamples& sam
       auto score = model->upper_.scoreWindow(pointers(take->frames, first, window));
       if (!score) continue;
       ++out.body.impostor;
+      out.body.impostor_scores.push_back(*score);
       if (*score >= options.body.accept_similarity) ++false_accepts;
     }
   }

@@ -78,6 +78,26 @@ std::optional<EnrolledUserInfo> findUser(const std::vector<EnrolledUserInfo>& us
   return std::nullopt;
 }
 
+// At most kMaxValidationScores of `scores`, evenly spread over them, so a
+// long capture keeps the shape of its distribution in a bounded message.
+std::vector<double> evenSubsample(const std::vector<double>& scores) {
+  constexpr std::size_t kMax = msg::ValidationScores::kMaxValidationScores;
+  if (scores.size() <= kMax) return scores;
+  std::vector<double> out;
+  out.reserve(kMax);
+  for (std::size_t i = 0; i < kMax; ++i) out.push_back(scores[i * scores.size() / kMax]);
+  return out;
+}
+
+msg::ValidationScores validationScores(const ModalityValidation& v) {
+  msg::ValidationScores out;
+  out.genuine = evenSubsample(v.genuine_scores);
+  out.impostor = evenSubsample(v.impostor_scores);
+  out.threshold = v.threshold;
+  out.accept_below = v.accept_below;
+  return out;
+}
+
 }  // namespace
 
 LiveEnrollmentOptions LiveEnrollmentOptions::fromConfig(const Config& config) {
@@ -371,6 +391,8 @@ std::optional<LiveEnrollment::Trained> LiveEnrollment::commit(Stamp now, Pending
   status_.face_frr = out.report.face.frr;
   status_.body_far = out.report.body.far;
   status_.body_frr = out.report.body.frr;
+  status_.face_scores = validationScores(out.report.face);
+  status_.body_scores = validationScores(out.report.body);
   status_.detail = describeEnrollment(out.report) +
                    (status_.user_id != 0 ? "; stored as user " + std::to_string(status_.user_id)
                                          : "; not stored");

@@ -59,6 +59,31 @@ TEST(EnrollmentConvertTest, StatusRoundTrips) {
   EXPECT_STREQ(enrollmentStateName(out.state), "DONE");
 }
 
+TEST(EnrollmentConvertTest, ValidationScoresRoundTrip) {
+  EnrollmentStatus in;
+  in.state = EnrollmentStatus::State::kDone;
+  in.face_scores.genuine = {0.12, 0.3, 0.41};
+  in.face_scores.impostor = {0.55, 0.7};
+  in.face_scores.threshold = 0.42;
+  in.face_scores.accept_below = true;
+  in.body_scores.genuine = {0.9};
+  for (int i = 0; i < static_cast<int>(ValidationScores::kMaxValidationScores); ++i) {
+    in.body_scores.impostor.push_back(i / 256.0);
+  }
+  in.body_scores.threshold = 0.5;
+  const EnrollmentStatus out = roundTrip(in);
+  EXPECT_EQ(out.face_scores.genuine, in.face_scores.genuine);
+  EXPECT_EQ(out.face_scores.impostor, in.face_scores.impostor);
+  EXPECT_DOUBLE_EQ(out.face_scores.threshold, 0.42);
+  EXPECT_TRUE(out.face_scores.accept_below);
+  EXPECT_EQ(out.body_scores.genuine, in.body_scores.genuine);
+  EXPECT_EQ(out.body_scores.impostor, in.body_scores.impostor);
+  EXPECT_DOUBLE_EQ(out.body_scores.threshold, 0.5);
+  EXPECT_FALSE(out.body_scores.accept_below);
+  // A status without scores (capturing) stays without.
+  EXPECT_TRUE(roundTrip(EnrollmentStatus{}).face_scores.genuine.empty());
+}
+
 TEST(EnrollmentConvertTest, UnknownStateIsRejectedByTheRegistryCodec) {
   ::attendant::EnrollmentStatus proto;
   proto.set_state(static_cast<::attendant::EnrollmentStatus_State>(9));

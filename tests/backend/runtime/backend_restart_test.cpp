@@ -53,7 +53,19 @@ TEST(BackendRestartTest, StartsAgainFromZeroAndKeepsSubscriptions) {
   EXPECT_EQ(firstSecondOfImu(*backend), first);
   EXPECT_GT(states, 0) << "a subscription made before the restart hears the new run";
 
+  // A slow subscriber's drops are counted per run, not summed over runs.
+  auto slow = backend->bus().mailbox(topics::kImu, 1, "slow test reader");
+  backend->runUntil(backend->now() + Duration::seconds(0.2));
+  const auto imuDrops = [&] {
+    for (const auto& d : backend->drops()) {
+      if (d.topic == topics::kImu.name) return d.dropped;
+    }
+    return std::uint64_t{0};
+  };
+  EXPECT_GT(imuDrops(), 0u);
+
   ASSERT_TRUE(backend->restart("", scenario_seed + 1).isOk());
+  EXPECT_EQ(imuDrops(), 0u);
   EXPECT_EQ(backend->seed(), scenario_seed + 1);
   EXPECT_NE(firstSecondOfImu(*backend), first) << "another seed, other noise";
 }

@@ -91,6 +91,19 @@ TEST(BusTest, MailboxDropsAreReportedPerTopic) {
   ASSERT_EQ(drops.size(), 1u);
   EXPECT_EQ(drops[0].topic, "/speech");
   EXPECT_EQ(drops[0].dropped, 3u);
+
+  // A new run counts afresh; a mailbox gone since no longer reports at all.
+  {
+    auto gone = bus.mailbox(topics::kEvents, 1, "old stage");
+    msg::Event event;
+    for (int i = 0; i < 3; ++i) bus.publish(topics::kEvents, event);
+  }
+  EXPECT_EQ(bus.drops().size(), 2u);
+  bus.resetDrops();
+  ASSERT_EQ(bus.drops().size(), 1u);
+  EXPECT_EQ(bus.drops()[0].dropped, 0u);
+  for (int i = 0; i < 3; ++i) bus.publish(topics::kSpeech, speech("again"));
+  EXPECT_EQ(bus.drops()[0].dropped, 1u);  // capacity 2, not drained since
 }
 
 TEST(BusTest, WrongTypeOrUnknownTopicIsAProgrammingError) {

@@ -180,6 +180,23 @@ TEST_F(SessionReplayTest, ViewPublishesTheRecordedOutputsAndSeeks) {
   EXPECT_GT(backend.value()->now(), Stamp::fromSeconds(3.0));
 }
 
+// Viewing runs no stage, so a parameter that is not live may change there
+// (for a re-run from the console); a re-run's stages refuse it as live runs do.
+TEST_F(SessionReplayTest, ViewingAcceptsEveryParameterARerunOnlyLiveOnes) {
+  for (const char* mode : {"view", "rerun"}) {
+    BackendOptions options;
+    options.session_path = path_;
+    options.replay_mode = mode;
+    auto backend = Backend::create(std::move(options));
+    ASSERT_TRUE(backend.isOk()) << backend.status().toString();
+    const bool viewing = std::string(mode) == "view";
+    EXPECT_EQ(backend.value()->everyParameterEditable(), viewing) << mode;
+    const Status status = backend.value()->setParameter("escort.gesture_forward_min_deg", "170");
+    EXPECT_EQ(status.isOk(), viewing) << mode << ": " << status.toString();
+    EXPECT_TRUE(backend.value()->setParameter("attitude.threshold", "3").isOk()) << mode;
+  }
+}
+
 TEST(SessionReplayErrors, BadFileAndModeAreInvalidArguments) {
   BackendOptions missing;
   missing.session_path = "/nonexistent/session.mcap";

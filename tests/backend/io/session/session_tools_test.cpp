@@ -104,6 +104,24 @@ TEST(SessionToolsTest, DiffFindsTheExtraAndChangedDecisions) {
   EXPECT_NE(tool.output.find("turning"), std::string::npos) << tool.output;
 }
 
+// The alignment the diff (and the console's comparison dock) is built on:
+// common elements paired in order, the others unpaired at their place.
+TEST(SessionToolsTest, AlignmentPairsTheCommonElementsInOrder) {
+  using Row = std::pair<int, int>;  // -1: absent on that side
+  auto rows = [](const std::vector<std::string>& a, const std::vector<std::string>& b) {
+    std::vector<Row> out;
+    for (const session::AlignedPair& p : session::alignSequences(a, b)) {
+      out.emplace_back(p.a ? static_cast<int>(*p.a) : -1, p.b ? static_cast<int>(*p.b) : -1);
+    }
+    return out;
+  };
+  EXPECT_EQ(rows({"x", "y", "z"}, {"x", "q", "z", "w"}),
+            (std::vector<Row>{{0, 0}, {1, -1}, {-1, 1}, {2, 2}, {-1, 3}}));
+  EXPECT_EQ(rows({"x", "y"}, {"x", "y"}), (std::vector<Row>{{0, 0}, {1, 1}}));
+  EXPECT_EQ(rows({}, {"x"}), (std::vector<Row>{{-1, 0}}));
+  EXPECT_TRUE(rows({}, {}).empty());
+}
+
 TEST(SessionToolsTest, CsvExportWritesTheChosenFieldsByReflection) {
   const std::string dir = testing::scratchDir("SessionToolsTest_Csv");
   writeDecisions(dir + "/s.mcap", {"x"}, {});

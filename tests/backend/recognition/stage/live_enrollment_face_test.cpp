@@ -58,6 +58,16 @@ TEST(LiveEnrollmentFace, EnrolledFromTheCameraTheUserIsRecognisedByHerFace) {
   EXPECT_GE(done.face_samples, 30) << done.detail;  // at most enrollment.max_face_samples (60)
   EXPECT_LE(done.face_frr, 0.2) << done.detail;
   EXPECT_LE(done.face_far, 0.05) << done.detail;
+  // The validation distances the rates were counted from travel with them.
+  const msg::ValidationScores& scores = done.face_scores;
+  ASSERT_FALSE(scores.genuine.empty());
+  ASSERT_FALSE(scores.impostor.empty());
+  EXPECT_LE(scores.impostor.size(), msg::ValidationScores::kMaxValidationScores);
+  EXPECT_TRUE(scores.accept_below);
+  EXPECT_DOUBLE_EQ(scores.threshold, accept_distance);
+  const auto accepted = std::count_if(scores.impostor.begin(), scores.impostor.end(),
+                                      [&](double d) { return d <= scores.threshold; });
+  EXPECT_NEAR(static_cast<double>(accepted) / scores.impostor.size(), done.face_far, 1e-9);
   {
     auto store = EnrollmentStore::open(store_path);
     ASSERT_TRUE(store.isOk()) << store.status().toString();
