@@ -2,6 +2,7 @@ attendant_module(attendant_apps_common
   SOURCES
     run_summary.cpp
     escort_summary.cpp
+    slam_summary.cpp
     escort_stop_metrics.cpp
     backend_app.cpp
   DEPENDS

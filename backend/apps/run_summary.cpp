@@ -48,6 +48,7 @@ RunSummary::RunSummary(Backend& backend) : backend_(backend) {
       }));
   subscribeFollowing(backend);
   escort_.subscribe(backend, &subscriptions_);
+  slam_.subscribe(backend, &subscriptions_);
 }
 
 void RunSummary::subscribeFollowing(Backend& backend) {
@@ -134,6 +135,7 @@ nlohmann::json RunSummary::toJson(const std::string& scenario, double wall_time_
                              {"final_state", final_state_}};
   addFollowingMetrics(&metrics, &document);
   escort_.addTo(scenario, &metrics, &document);
+  slam_.addTo(&metrics);
   document["metrics"] = metrics;
   return document;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "backend/apps/escort_summary.h"
+#include "backend/apps/slam_summary.h"
 #include "backend/control/following/follow_metrics.h"
 #include "backend/runtime/backend.h"
 
@@ -51,6 +52,7 @@ class RunSummary {
   double robot_distance_m_ = 0.0;
   control::FollowMetricsRecorder following_;  // guarded by mutex_
   EscortSummary escort_;                      // locks itself
+  SlamSummary slam_;                          // locks itself
   std::vector<Subscription> subscriptions_;
 };
 

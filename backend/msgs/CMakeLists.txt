@@ -12,6 +12,7 @@ set(proto_files
     attendant/operation.proto
     attendant/perception.proto
     attendant/sensors.proto
+    attendant/slam.proto
     foxglove/ArrowPrimitive.proto
     foxglove/Color.proto
     foxglove/CompressedImage.proto
@@ -73,6 +74,7 @@ attendant_module(attendant_msgs
     following_convert.cpp
     enrollment_convert.cpp
     manipulation_convert.cpp
+    slam_convert.cpp
     topics.cpp
   DEPENDS
     attendant_core attendant_msgs_proto)

@@ -8,6 +8,8 @@
 #include "backend/msgs/following_convert.h"
 #include "backend/msgs/manipulation_convert.h"
 #include "backend/msgs/manipulation_topics.h"
+#include "backend/msgs/slam_convert.h"
+#include "backend/msgs/slam_topics.h"
 
 namespace attendant {
 namespace {
@@ -75,6 +77,8 @@ std::vector<TopicInfo> buildRegistry() {
       describe(topics::kArmCommand, 0.0, R::kActuation),
       // The arms' sensors: needed to re-run the behaviour on a recording.
       describe(topics::kArmState, 10.0, R::kSensor),
+      describe(topics::kMapPose, 37.5, R::kOutput),
+      describe(topics::kMap, 1.0, R::kOutput, true),
   };
 }
 

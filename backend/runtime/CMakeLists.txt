@@ -20,4 +20,4 @@ attendant_module(attendant_runtime
     attendant_runtime_base attendant_sim attendant_perception_attitude attendant_perception_escort
     attendant_control_gait
     attendant_control_escort attendant_io_session
-    attendant_perception_people_stage attendant_recognition_stage attendant_control_following)
+    attendant_perception_people_stage attendant_perception_slammot_stage attendant_recognition_stage attendant_control_following)

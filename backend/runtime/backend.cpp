@@ -7,6 +7,7 @@
 #include "backend/perception/attitude/attitude_stage.h"
 #include "backend/perception/escort/escort_perception_stage.h"
 #include "backend/perception/people/stage/people_tracking_stage.h"
+#include "backend/perception/slammot/stage/slam_stage.h"
 #include "backend/recognition/stage/recognition_stage.h"
 #include "backend/runtime/command_audit_stage.h"
 #include "backend/runtime/enrolled_users.h"
@@ -136,6 +137,10 @@ Result<Backend::Run> Backend::buildRun(std::unique_ptr<Source> source, const Con
   }
   if (behavior == "following") {
     pipeline.addStage(std::make_unique<perception::PeopleTrackingStage>());
+    // After the people stage: the people of this scan stay out of the map.
+    if (config.getBool("slammot.pipeline.enabled")) {
+      pipeline.addStage(std::make_unique<perception::SlamStage>());
+    }
     pipeline.addStage(recognitionStage(*run.source, config, seed));
     pipeline.addStage(std::make_unique<control::FollowingStage>());
   }

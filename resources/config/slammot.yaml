@@ -230,3 +230,48 @@ slammot:
     default: true
     doc: Output moving-object candidates; their returns free the space before them but do not mark the map occupied.
     live: false
+  people_clearance:
+    type: double
+    default: 0.35
+    unit: "m"
+    min: 0.0
+    max: 2.0
+    doc: In the pipeline, returns this close to a person the people tracker follows do not mark the map (SLAMMOT's tracked moving objects); 0 maps them.
+    live: false
+  pipeline:
+    enabled:
+      type: bool
+      default: true
+      doc: Run the mapping (SLAMMOT) on the shopping robot's laser in the pipeline, publishing /slam/pose and /slam/map.
+      live: false
+    resolution:
+      type: double
+      default: 0.05
+      unit: "m"
+      min: 0.01
+      max: 1.0
+      doc: "Cell size of the map built in the pipeline (slammot.resolution is for the offline tools). The pose is biased by up to half a cell: on follow_short 2.9 cm RMSE at 5 cm cells, 1.2 cm at 2.5 cm, but a matched scan then costs 2.5-3.8 ms instead of 0.9-1.3 ms (BM_LaserPathWithSlamPerScan)."
+      live: false
+    match_distance:
+      type: double
+      default: 0.1
+      unit: "m"
+      min: 0.0
+      max: 5.0
+      doc: A scan is matched and mapped once the odometry has moved this far since the last matched scan (gmapping's linearUpdate); in between the pose follows the odometry, so a robot standing still does not creep.
+      live: false
+    match_angle:
+      type: double
+      default: 3.0
+      unit: "deg"
+      min: 0.0
+      max: 90.0
+      doc: Or turned this much (gmapping's angularUpdate).
+      live: false
+    map_period:
+      type: double
+      default: 1.0
+      unit: "s"
+      min: 0.1
+      max: 60.0
+      doc: Period of the occupancy map published on /slam/map.

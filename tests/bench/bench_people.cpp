@@ -1,7 +1,8 @@
 // Laser people path on real data (leg_tracker's demo bag, Leigh et al. ICRA
 // 2015, BSD-3-Clause): leg detection in one scan, a tracking step with ten
 // people, and the whole per-scan path (clusters, features, forest, pairing,
-// tracking). Target for the whole path: p99 <= 2 ms per scan.
+// tracking), alone and with SLAMMOT's mapping on the same scan (the path the
+// pipeline runs). Target for the whole path: p99 <= 2 ms per scan.
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -16,6 +17,11 @@
 #include "backend/core/rng.h"
 #include "backend/io/importers/ros1_bag_reader.h"
 #include "backend/perception/people/laser_people_tracker.h"
+#include "backend/perception/slammot/slammot.h"
+#include "backend/runtime/bus.h"
+#include "backend/runtime/command_queue.h"
+#include "backend/sim/simulator.h"
+#include "tests/bench/bench_percentiles.h"
 
 namespace attendant {
 namespace {
@@ -139,6 +145,101 @@ void BM_LaserPathPerScan(benchmark::State& state) {
   state.counters["max_cpu_ms"] = cpu_ms.back();
 }
 BENCHMARK(BM_LaserPathPerScan)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+// Leg detection and tracking per scan with ten people in view: the
+// simulator's laser (361 beams, 37.5 Hz) in tests/bench/scenarios/
+// ten_people.yaml, five people crossing the view and five walking towards
+// and away, legs occluding each other; 30 s of scans after the first 2 s.
+void BM_LegsAndTrackingTenPeople(benchmark::State& state) {
+  static const std::vector<msg::LaserScan> scans = [] {
+    std::vector<msg::LaserScan> out;
+    auto simulator = sim::Simulator::fromScenarioFile(
+        ATTENDANT_SOURCE_DIR "/tests/bench/scenarios/ten_people.yaml", std::nullopt, Config());
+    if (!simulator.isOk()) return out;
+    Bus bus;
+    CommandQueue commands;
+    if (!simulator.value()->connect(bus, commands).isOk()) return out;
+    auto subscription =
+        bus.subscribe(topics::kLaserScan, [&](const std::shared_ptr<const msg::LaserScan>& scan) {
+          if (scan->header.stamp.toSeconds() >= 2.0) out.push_back(*scan);
+        });
+    while (simulator.value()->step(bus) &&
+           (out.empty() || out.back().header.stamp.toSeconds() < 32.0)) {
+    }
+    return out;
+  }();
+  auto path = LaserPeopleTracker::create(defaultOptions());
+  if (scans.empty() || !path.isOk()) {
+    state.SkipWithError("ten_people.yaml did not load or no leg model");
+    return;
+  }
+  std::vector<double> cpu_ms;
+  double confirmed = 0.0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (i == scans.size()) {
+      state.PauseTiming();
+      path->reset();
+      i = 0;
+      state.ResumeTiming();
+    }
+    const double cpu_start = threadCpuMs();
+    const auto people = path->process(scans[i++], Pose2D());
+    cpu_ms.push_back(threadCpuMs() - cpu_start);
+    for (const auto& track : people.tracks) confirmed += track.confirmed ? 1.0 : 0.0;
+  }
+  state.counters["p50_cpu_ms"] = bench::nearestRankPercentile(cpu_ms, 0.5);
+  state.counters["p99_cpu_ms"] = bench::nearestRankPercentile(cpu_ms, 0.99);
+  state.counters["confirmed_tracks_mean"] =
+      cpu_ms.empty() ? 0.0 : confirmed / static_cast<double>(cpu_ms.size());
+}
+BENCHMARK(BM_LegsAndTrackingTenPeople)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+// The pipeline's laser path: the people path, then SLAMMOT matching the scan
+// against the map and integrating it, every scan (the pipeline matches only
+// after 0.1 m or 3 deg of motion, so this is the moving robot's worst case),
+// at the pipeline's 2.5 cm cells. The bag's robot stands still: the map is the
+// one room, as a following robot's local map is.
+void BM_LaserPathWithSlamPerScan(benchmark::State& state) {
+  const auto& scans = demoScans();
+  auto path = LaserPeopleTracker::create(defaultOptions());
+  if (scans.empty() || !path.isOk()) {
+    state.SkipWithError("demo bag not found (set ATTENDANT_DATA_DIR) or no leg model");
+    return;
+  }
+  const Config config;
+  perception::SlammotOptions slam_options = perception::SlammotOptions::fromConfig(config);
+  slam_options.grid.resolution = config.getDouble("slammot.pipeline.resolution");
+  perception::Slammot slam(slam_options);
+  slam.startMapping();
+  std::vector<double> cpu_ms;
+  std::size_t i = 0;
+  std::size_t accepted = 0;
+  for (auto _ : state) {
+    if (i == scans.size()) {
+      state.PauseTiming();
+      path->reset();
+      slam = perception::Slammot(slam_options);
+      slam.startMapping();
+      i = 0;
+      state.ResumeTiming();
+    }
+    const double cpu_start = threadCpuMs();
+    const auto people = path->process(scans[i], Pose2D());
+    std::vector<Eigen::Vector2d> tracked;
+    for (const auto& track : people.tracks) {
+      if (track.confirmed) tracked.push_back(track.position());
+    }
+    accepted += slam.processScan(scans[i++], Pose2D(), tracked).match.accepted ? 1 : 0;
+    cpu_ms.push_back(threadCpuMs() - cpu_start);
+  }
+  state.counters["p50_cpu_ms"] = bench::nearestRankPercentile(cpu_ms, 0.5);
+  state.counters["p99_cpu_ms"] = bench::nearestRankPercentile(cpu_ms, 0.99);
+  state.counters["max_cpu_ms"] = bench::nearestRankPercentile(cpu_ms, 1.0);
+  state.counters["accepted_frac"] =
+      cpu_ms.empty() ? 0.0 : static_cast<double>(accepted) / static_cast<double>(cpu_ms.size());
+}
+BENCHMARK(BM_LaserPathWithSlamPerScan)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
 }  // namespace
 }  // namespace attendant

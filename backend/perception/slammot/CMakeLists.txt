@@ -12,3 +12,4 @@ attendant_module(attendant_perception_slammot
     slammot.cpp
     trajectory_error.cpp
   DEPENDS attendant_core attendant_msgs Eigen3::Eigen)
+add_subdirectory(stage)

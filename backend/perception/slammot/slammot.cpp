@@ -1,5 +1,6 @@
 #include "backend/perception/slammot/slammot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -42,6 +43,7 @@ SlammotOptions SlammotOptions::fromConfig(const Config& config) {
   o.field_block = static_cast<int>(config.getInt("slammot.field_block"));
   o.field_radius = config.getDouble("slammot.field_radius");
   o.detect_moving = config.getBool("slammot.detect_moving");
+  o.people_clearance = config.getDouble("slammot.people_clearance");
   return o;
 }
 
@@ -108,7 +110,29 @@ void Slammot::buildLocalField(const std::vector<Eigen::Vector2d>& points, const 
                lo.cwiseMax(predicted.position() - r), hi.cwiseMin(predicted.position() + r));
 }
 
-SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odometry) {
+std::vector<int> Slammot::withoutPeople(const std::vector<Eigen::Vector2d>& points,
+                                        const std::vector<int>& beams, SlammotResult& result,
+                                        const std::vector<Eigen::Vector2d>& tracked_people) const {
+  std::vector<int> no_hit = result.moving.beams;
+  if (tracked_people.empty() || options_.people_clearance <= 0.0) return no_hit;
+  const double clearance_sq = options_.people_clearance * options_.people_clearance;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d at = result.pose.transformPoint(points[i]);
+    for (const Eigen::Vector2d& person : tracked_people) {
+      if ((at - person).squaredNorm() <= clearance_sq) {
+        no_hit.push_back(beams[i]);
+        ++result.people_returns;
+        break;
+      }
+    }
+  }
+  std::sort(no_hit.begin(), no_hit.end());
+  no_hit.erase(std::unique(no_hit.begin(), no_hit.end()), no_hit.end());
+  return no_hit;
+}
+
+SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odometry,
+                                   const std::vector<Eigen::Vector2d>& tracked_people) {
   SlammotResult out;
   // Predict with the odometry increment expressed in the previous base frame.
   const Pose2D increment = last_odometry_ ? last_odometry_->inverse().compose(odometry) : Pose2D{};
@@ -141,7 +165,7 @@ SlammotResult Slammot::processScan(const msg::LaserScan& scan, const Pose2D& odo
   // Only a well matched (or the first) scan goes into the map, without the
   // returns of moving objects.
   if (!localising_ && (!have_map || out.match.accepted)) {
-    map_.integrateScan(scan, out.pose, out.moving.beams);
+    map_.integrateScan(scan, out.pose, withoutPeople(points, beams, out, tracked_people));
   }
   if (!have_map) pending_var_xy_ = pending_var_yaw_ = 0.0;  // the first pose is given
   return out;

@@ -43,6 +43,10 @@ struct SlammotOptions {
   // rebuilt every scan, over the cells the scan can reach in the search).
   double field_radius = 32.0;
   bool detect_moving = true;
+  // m: returns this close to a tracked person (the people tracker's
+  // confirmed tracks, given to processScan) do not mark the map either, so
+  // a user standing still for a while is not mapped as a wall.
+  double people_clearance = 0.35;
 
   static SlammotOptions fromConfig(const Config& config);
   Status validate() const;
@@ -53,6 +57,7 @@ struct SlammotResult {
   Pose2D predicted;   // odometry prediction the match started from
   MatchResult match;  // match.accepted false: pose is the prediction
   MovingObjectCandidates moving;
+  std::size_t people_returns = 0;  // returns left out of the map near tracked people
 };
 
 // Not thread-safe: one instance per scan stream.
@@ -66,8 +71,10 @@ class Slammot {
   // Localisation mode: `map` is frozen; matching only.
   void startLocalisation(OccupancyGrid map, const Pose2D& initial_pose);
 
-  // One scan with the odometry pose (odom frame) read at the scan's time.
-  SlammotResult processScan(const msg::LaserScan& scan, const Pose2D& odometry);
+  // One scan with the odometry pose (odom frame) read at the scan's time;
+  // `tracked_people` (map frame) are where the people tracker has people.
+  SlammotResult processScan(const msg::LaserScan& scan, const Pose2D& odometry,
+                            const std::vector<Eigen::Vector2d>& tracked_people = {});
 
   const OccupancyGrid& map() const { return map_; }
   const Pose2D& pose() const { return pose_; }
@@ -75,6 +82,11 @@ class Slammot {
 
  private:
   // Mapping mode: the likelihood field of the map around the scan.
+  // The beams that must not mark the map: the moving-object candidates and
+  // the returns near tracked people (counted in result.people_returns).
+  std::vector<int> withoutPeople(const std::vector<Eigen::Vector2d>& points,
+                                 const std::vector<int>& beams, SlammotResult& result,
+                                 const std::vector<Eigen::Vector2d>& tracked_people) const;
   void buildLocalField(const std::vector<Eigen::Vector2d>& points, const Pose2D& predicted,
                        const PriorSigma& sigma);
 

@@ -13,3 +13,10 @@ attendant_test(test_perception_slammot_eval
     slammot_eval_test.cpp
   DEPENDS attendant_perception_slammot z
   LABELS evaluation)
+
+# SLAMMOT's mapping stage in the pipeline (follow_short.yaml, 14 s; needs
+# ../shared/data for the user's enrollment).
+attendant_test(test_perception_slam_stage
+  SOURCES slam_stage_test.cpp
+  DEPENDS attendant_apps_common
+  LABELS backend)

@@ -198,6 +198,35 @@ TEST(MovingObjectTest, APersonInKnownFreeSpaceIsACandidateAndStaysOutOfTheMap) {
   EXPECT_NE(mapping.map().state(c.x(), c.y()), CellState::kOccupied);
 }
 
+TEST(SlammotTest, ReturnsNearTrackedPeopleStayOutOfTheMap) {
+  // A person standing in the first scan is no moving-object candidate (the
+  // map knows nothing yet): only the tracker's word keeps them out.
+  const testing::Disc person{{3.5, 2.2}, 0.2};
+  const Pose2D pose{2.0, 3.0, 0.0};
+  const msg::LaserScan scan = simulateScan(roomSegments(), {person}, pose);
+  // The side of the person the laser sees.
+  const Eigen::Vector2d front =
+      person.centre + person.radius * (pose.position() - person.centre).normalized();
+  for (const bool told : {false, true}) {
+    Slammot slam;
+    slam.startMapping(pose);
+    std::size_t left_out = 0;
+    for (int i = 0; i < 5; ++i) {
+      const std::vector<Eigen::Vector2d> people =
+          told ? std::vector<Eigen::Vector2d>{person.centre} : std::vector<Eigen::Vector2d>{};
+      left_out += slam.processScan(scan, {0, 0, 0}, people).people_returns;
+    }
+    const Eigen::Vector2i c = slam.map().worldToCell(front);
+    if (told) {
+      EXPECT_GT(left_out, 5u);
+      EXPECT_NE(slam.map().state(c.x(), c.y()), CellState::kOccupied);
+    } else {
+      EXPECT_EQ(left_out, 0u);
+      EXPECT_EQ(slam.map().state(c.x(), c.y()), CellState::kOccupied);  // mapped as a wall
+    }
+  }
+}
+
 TEST(SlammotTest, MapsASyntheticRoomFromDriftingOdometry) {
   Slammot slam;
   const Pose2D start{4.0, 2.0, 0.0};
