@@ -7,6 +7,7 @@ attendant_module(attendant_runtime_base
     latency_stats.cpp
     rate_scheduler.cpp
     command_queue.cpp
+    odometry_history.cpp
   DEPENDS
     attendant_msgs)
 

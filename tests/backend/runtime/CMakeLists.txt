@@ -7,5 +7,6 @@ attendant_test(test_runtime
     pipeline_test.cpp
     backend_test.cpp
     backend_restart_test.cpp
+    odometry_history_test.cpp
   DEPENDS attendant_runtime
   LABELS backend)

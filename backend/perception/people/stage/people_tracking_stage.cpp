@@ -6,8 +6,7 @@
 namespace attendant::perception {
 namespace {
 
-constexpr std::size_t kOdometryHistory = 64;  // samples kept (about 1.3 s at 50 Hz)
-constexpr double kUnassigned = 1e6;           // cost of a gated-out pair
+constexpr double kUnassigned = 1e6;  // cost of a gated-out pair
 // s: camera-only people older than this (relative to a scan) no longer
 // support that scan's weak legs (two camera frames at 15 Hz and some margin).
 constexpr double kCameraSupportMaxAge = 0.2;
@@ -43,25 +42,12 @@ Status PeopleTrackingStage::connect(StageContext& context) {
   return Status::ok();
 }
 
-std::optional<Pose2D> PeopleTrackingStage::odometryAt(Stamp stamp) const {
-  // The newest sample not after `stamp` (odometry runs faster than both
-  // sensors, so it is at most one odometry period old); the oldest if all
-  // are newer.
-  std::shared_ptr<const msg::Odometry> best;
-  for (const auto& sample : odometry_history_) {
-    if (sample->header.stamp <= stamp) best = sample;
-  }
-  if (!best && !odometry_history_.empty()) best = odometry_history_.front();
-  if (!best) return std::nullopt;
-  return best->pose;
-}
-
 void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
   track_body_.clear();
   camera_only_.clear();
   supported_.clear();
   camera_only_stamp_ = skeletons.header.stamp;
-  const auto odom = odometryAt(skeletons.header.stamp);
+  const auto odom = odometry_history_.latestNotAfter(skeletons.header.stamp);
   if (!odom) return;
   const Eigen::Isometry3d base_from_optical = mount_.baseFromOptical();
   std::vector<std::uint32_t> bodies;
@@ -149,15 +135,10 @@ void PeopleTrackingStage::publish(Stamp stamp) {
 }
 
 void PeopleTrackingStage::update(Stamp /*now*/) {
-  for (auto& sample : odometry_->drain()) {
-    odometry_history_.push_back(std::move(sample));
-    if (odometry_history_.size() > kOdometryHistory) {
-      odometry_history_.erase(odometry_history_.begin());
-    }
-  }
+  for (auto& sample : odometry_->drain()) odometry_history_.add(std::move(sample));
   if (auto follow = follow_->takeLatest()) user_track_ = follow->target_track_id;
   for (const auto& scan : scans_->drain()) {
-    const auto odom = odometryAt(scan->header.stamp);
+    const auto odom = odometry_history_.latestNotAfter(scan->header.stamp);
     if (!odom) continue;
     // The camera sees people the laser has no track for: their weak legs may
     // start one (LaserPeopleOptions::camera_support_radius).

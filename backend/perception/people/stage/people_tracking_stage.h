@@ -22,6 +22,7 @@
 #include "backend/perception/people/hungarian_solver.h"
 #include "backend/perception/people/laser_people_tracker.h"
 #include "backend/perception/people/stage/camera_mount.h"
+#include "backend/runtime/odometry_history.h"
 #include "backend/runtime/stage.h"
 
 namespace attendant::perception {
@@ -40,7 +41,6 @@ class PeopleTrackingStage final : public Stage {
  private:
   void associate(const msg::Skeletons& skeletons);
   void publish(Stamp stamp);
-  std::optional<Pose2D> odometryAt(Stamp stamp) const;
 
   Bus* bus_ = nullptr;
   std::optional<LaserPeopleTracker> tracker_;
@@ -50,7 +50,7 @@ class PeopleTrackingStage final : public Stage {
   MailboxHandle<msg::Odometry> odometry_;
   MailboxHandle<msg::Skeletons> skeletons_;
   MailboxHandle<msg::FollowState> follow_;
-  std::vector<std::shared_ptr<const msg::Odometry>> odometry_history_;
+  OdometryHistory odometry_history_;
   std::map<std::uint32_t, std::uint32_t> track_body_;     // track id -> body id seen with it
   std::map<std::uint32_t, Eigen::Vector2d> camera_only_;  // body id -> odom position, no track
   std::vector<std::uint32_t> supported_;                  // tracks a skeleton was associated with

@@ -5,12 +5,6 @@
 #include "backend/msgs/slam_topics.h"
 
 namespace attendant::perception {
-namespace {
-
-constexpr std::size_t kOdometryHistory = 64;  // samples kept (about 1.3 s at 50 Hz)
-
-}  // namespace
-
 msg::OccupancyMap toOccupancyMap(const OccupancyGrid& grid, Stamp stamp) {
   msg::OccupancyMap map;
   map.header = {stamp, frames::kMap};
@@ -56,35 +50,6 @@ Status SlamStage::connect(StageContext& context) {
   return Status::ok();
 }
 
-std::optional<Pose2D> SlamStage::odometryAt(Stamp stamp) const {
-  // Interpolated between the samples either side of the scan, or carried
-  // forward from the newest one with its velocity when the next has not
-  // arrived yet: at 1 m/s the newest sample alone (50 Hz) lags the scan by
-  // up to 2 cm, and a match would fold that lag into map <- odom for good.
-  std::shared_ptr<const msg::Odometry> before;
-  std::shared_ptr<const msg::Odometry> after;
-  for (const auto& sample : odometry_history_) {
-    if (sample->header.stamp <= stamp) {
-      before = sample;
-    } else if (!after) {
-      after = sample;
-    }
-  }
-  if (!before) {
-    if (odometry_history_.empty()) return std::nullopt;
-    return odometry_history_.front()->pose;
-  }
-  const double since = (stamp - before->header.stamp).toSeconds();
-  if (after) {
-    const double span = (after->header.stamp - before->header.stamp).toSeconds();
-    const double w = span > 0.0 ? since / span : 0.0;
-    const Pose2D step = before->pose.inverse().compose(after->pose);
-    return before->pose.compose({w * step.x, w * step.y, w * normalizeAngle(step.yaw)});
-  }
-  return before->pose.compose(
-      {before->linear_velocity * since, 0.0, before->angular_velocity * since});
-}
-
 std::vector<Eigen::Vector2d> SlamStage::trackedPeopleInMap() const {
   std::vector<Eigen::Vector2d> out;
   if (!latest_people_) return out;
@@ -103,15 +68,12 @@ bool SlamStage::movedEnough(const Pose2D& odometry) const {
 }
 
 void SlamStage::update(Stamp /*now*/) {
-  for (auto& sample : odometry_->drain()) {
-    odometry_history_.push_back(std::move(sample));
-    if (odometry_history_.size() > kOdometryHistory) {
-      odometry_history_.erase(odometry_history_.begin());
-    }
-  }
+  for (auto& sample : odometry_->drain()) odometry_history_.add(std::move(sample));
   if (auto people = people_->takeLatest()) latest_people_ = std::move(people);
   for (const auto& scan : scans_->drain()) {
-    const auto odom = odometryAt(scan->header.stamp);
+    // Interpolated: at 1 m/s the newest sample alone (50 Hz) lags the scan
+    // by up to 2 cm, and a match would fold that lag into map <- odom.
+    const auto odom = odometry_history_.at(scan->header.stamp);
     if (!odom) continue;
     if (scans_done_ == 0) slammot_->startMapping(*odom);
     ++scans_done_;

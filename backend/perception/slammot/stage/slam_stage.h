@@ -26,6 +26,7 @@
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/slam_msgs.h"
 #include "backend/perception/slammot/slammot.h"
+#include "backend/runtime/odometry_history.h"
 #include "backend/runtime/stage.h"
 
 namespace attendant::perception {
@@ -47,7 +48,6 @@ class SlamStage final : public Stage {
   const Slammot& slammot() const { return *slammot_; }
 
  private:
-  std::optional<Pose2D> odometryAt(Stamp stamp) const;
   bool movedEnough(const Pose2D& odometry) const;
   // The confirmed tracks of the newest /perception/people, in the map frame.
   std::vector<Eigen::Vector2d> trackedPeopleInMap() const;
@@ -57,7 +57,7 @@ class SlamStage final : public Stage {
   MailboxHandle<msg::LaserScan> scans_;
   MailboxHandle<msg::Odometry> odometry_;
   MailboxHandle<msg::PeopleTracks> people_;
-  std::vector<std::shared_ptr<const msg::Odometry>> odometry_history_;
+  OdometryHistory odometry_history_;
   std::shared_ptr<const msg::PeopleTracks> latest_people_;
   Pose2D map_from_odom_;
   std::optional<Pose2D> matched_odometry_;  // odometry of the last scan given to Slammot
