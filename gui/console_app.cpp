@@ -132,6 +132,9 @@ int runConsole(int argc, char** argv) {
       return kExitUsage;
     }
   }
+  for (const std::string& name : options.hidden_layers) {
+    window.sceneView()->setLayerVisible(*widgets::Scene3dView::layerNamed(name), false);
+  }
   window.show();
   controller.startRefresh();
   std::unique_ptr<ScreenshotRunner> runner;

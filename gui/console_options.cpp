@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "widgets/scene3d_view.h"
+
 namespace attendant::gui {
 
 std::string defaultScenarioPath() {
@@ -62,6 +64,9 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
       ->excludes(connect);
   app.add_option("--layout", options->layout_file,
                  "INI file the dock layout is restored from and saved to");
+  app.add_option("--hide-layer", options->hidden_layers,
+                 "3D scene layer to start hidden (repeatable); the Layers menu shows it again")
+      ->check(CLI::IsMember(widgets::Scene3dView::layerNames()));
   auto* shot = app.add_option("--screenshot", options->screenshot_path,
                               "Save the whole window as PNG to this path, then exit");
   auto* after = app.add_option("--screenshot-after", options->screenshot_after_s,

@@ -25,6 +25,8 @@ struct ConsoleOptions {
   std::vector<std::string> assignments;  // --set key=value
   double rate = 1.0;                     // factor of real time
   std::string layout_file;               // an INI file for the dock layout instead of QSettings
+  // 3D scene layers to start hidden (Scene3dView::layerNames()).
+  std::vector<std::string> hidden_layers;
   std::string screenshot_path;
   double screenshot_after_s = 0.0;  // simulated seconds
 };

@@ -142,10 +142,12 @@ widgets::SceneParticles particlePoints(const msg::ParticleSet& set) {
   widgets::SceneParticles out;
   out.color = set.filter == "face" ? QColor(230, 80, 230) : QColor(60, 220, 230);
   out.xyz.reserve(3 * set.particles.size());
+  if (set.has_yaw) out.yaw.reserve(set.particles.size());
   for (const msg::Particle& p : set.particles) {
     out.xyz.insert(out.xyz.end(),
                    {static_cast<float>(p.position.x()), static_cast<float>(p.position.y()),
                     static_cast<float>(p.position.z())});
+    if (set.has_yaw) out.yaw.push_back(static_cast<float>(p.yaw));
   }
   return out;
 }
@@ -160,6 +162,27 @@ std::vector<widgets::SceneFootstep> footsteps(const msg::GaitState& gait) {
     out.push_back({scenePose(step.pose), step.left, true});
   }
   return out;
+}
+
+Pose2D mapFromOdom(const msg::MapPose& pose) { return pose.pose.compose(pose.odometry.inverse()); }
+
+widgets::ScenePose sceneFromMap(const msg::MapPose& pose) {
+  return scenePose(mapFromOdom(pose).inverse());
+}
+
+widgets::SceneOccupancyGrid occupancyGrid(const msg::OccupancyMap& map) {
+  widgets::SceneOccupancyGrid grid;
+  if (map.cells.size() != static_cast<std::size_t>(map.width) * map.height ||
+      !(map.resolution > 0.0)) {
+    return grid;
+  }
+  grid.width = map.width;
+  grid.height = map.height;
+  grid.resolution = map.resolution;
+  grid.origin_x = map.origin_x;
+  grid.origin_y = map.origin_y;
+  grid.cells = map.cells;
+  return grid;
 }
 
 }  // namespace attendant::gui

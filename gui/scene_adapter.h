@@ -1,7 +1,7 @@
 // Backend messages -> the 3D scene view's plain data: the depth image as a
 // thinned coloured cloud in the robot base frame, laser points, poses,
 // people with trails (the user orange-red, others dark grey), the
-// wheelchair, particle sets and footsteps.
+// wheelchair, particle sets, footsteps and the SLAM occupancy map.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,6 +16,7 @@
 #include "backend/msgs/escort_msgs.h"
 #include "backend/msgs/following_msgs.h"
 #include "backend/msgs/sensor_msgs.h"
+#include "backend/msgs/slam_msgs.h"
 #include "gui/camera_projection.h"
 #include "widgets/scene3d_types.h"
 
@@ -73,10 +74,20 @@ class PeopleTrails {
 // The chair model frame in the base frame; nothing before the filter has
 // converged.
 std::optional<widgets::ScenePose> wheelchairPose(const msg::WheelchairEstimate& estimate);
-// Particle positions (base frame), cyan for the grip-bar filter, magenta for
+// Particle positions (base frame), cyan for the grip-bar filter (with each
+// particle's heading when the set has one, drawn as pose arrows), magenta for
 // the face filter.
 widgets::SceneParticles particlePoints(const msg::ParticleSet& set);
 // The feet standing now and the planned steps (odom frame).
 std::vector<widgets::SceneFootstep> footsteps(const msg::GaitState& gait);
+
+// map <- odom from a SLAM pose: the base in the map and in odom at the same
+// scan, so map <- odom = pose * odometry^-1.
+Pose2D mapFromOdom(const msg::MapPose& pose);
+// Where the map goes in the scene, whose frame is odom: odom <- map.
+widgets::ScenePose sceneFromMap(const msg::MapPose& pose);
+// The occupancy map in its own (map) frame; empty when its size and cells
+// disagree.
+widgets::SceneOccupancyGrid occupancyGrid(const msg::OccupancyMap& map);
 
 }  // namespace attendant::gui

@@ -28,6 +28,10 @@ void SceneFeeder::feed(const BridgeFrame& frame, widgets::Scene3dView& view) {
     view.setParticles("wheelchair_bar", particlePoints(*frame.wheelchair_particles));
   }
   if (frame.face_particles) view.setParticles("face", particlePoints(*frame.face_particles));
+  // The map's texture is rebuilt only when a map arrives (1 Hz); the pose
+  // only moves it.
+  if (frame.map_pose) view.setOccupancyGridPose(sceneFromMap(*frame.map_pose));
+  if (frame.map) view.setOccupancyGrid(occupancyGrid(*frame.map));
   if (!frame.gait.empty()) view.setFootsteps(footsteps(*frame.gait.back()));
   if (frame.follow) {
     const bool driving = frame.follow->state == msg::FollowState::State::kFollowing ||
@@ -47,6 +51,8 @@ void SceneFeeder::clear(widgets::Scene3dView& view) {
   view.setParticles("face", {});
   view.setFootsteps({});
   view.setGoal(std::nullopt);
+  view.setOccupancyGrid({});
+  view.setOccupancyGridPose({});
 }
 
 }  // namespace attendant::gui

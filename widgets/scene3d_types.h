@@ -41,10 +41,28 @@ struct ScenePerson {
   QVector<QPointF> trail;  // m, world frame, oldest first
 };
 
-// A sampled estimate drawn as points (robot frame), e.g. a particle filter.
+// A sampled estimate (robot frame), e.g. a particle filter: points, or pose
+// arrows on the floor plane when every particle has a heading.
 struct SceneParticles {
   std::vector<float> xyz;  // m, three per particle
+  std::vector<float> yaw;  // rad about z, one per particle; empty: draw points
   QColor color;
+};
+
+// An occupancy grid in its own frame (for SLAM, "map"), ROS convention:
+// row-major from cell (0, 0), x along a row; -1 unknown, 0 free .. 100
+// occupied. Drawn on the floor, placed in the world frame by a separate pose
+// so a new map<-odom does not rebuild it.
+struct SceneOccupancyGrid {
+  std::uint32_t width = 0;   // cells along x
+  std::uint32_t height = 0;  // cells along y
+  double resolution = 0.05;  // m per cell
+  double origin_x = 0.0;     // m, corner of cell (0, 0) in the grid's frame
+  double origin_y = 0.0;     // m
+  std::vector<std::int8_t> cells;
+  bool empty() const {
+    return width == 0 || height == 0 || cells.size() != std::size_t{width} * height;
+  }
 };
 
 // A footprint on the floor (world frame).

@@ -8,9 +8,11 @@
 #include <vtkCylinderSource.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -19,14 +21,17 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -46,6 +51,17 @@ constexpr double kPersonOpacity = 0.6;
 constexpr double kFootLength = 0.22;      // m
 constexpr double kFootWidth = 0.10;       // m
 constexpr double kFootThickness = 0.015;  // m
+// Below the ground grid (0) and the footsteps, far enough for the depth
+// buffer to keep them apart in the top view from 30 m.
+constexpr double kMapHeight = -0.02;   // m
+constexpr double kArrowLength = 0.12;  // m, particle pose arrows
+constexpr double kArrowHead = 0.04;    // m
+constexpr int kOccupiedPercent = 65;   // map_server's occupied_thresh
+constexpr int kFreePercent = 20;       // map_server's free_thresh, rounded
+constexpr int kLayerCount = 7;
+// Indexed by Scene3dView::Layer.
+constexpr std::array<const char*, kLayerCount> kLayerNames{
+    "cloud", "laser", "map", "people", "trails", "particles", "footsteps"};
 
 using Rgb = std::array<unsigned char, 3>;
 
@@ -154,6 +170,47 @@ void fillPoints(const std::vector<float>& xyz, const std::vector<std::uint8_t>* 
   }
 }
 
+// Occupancy (ROS convention) -> texel colour: free light, occupied dark, in
+// between a grey ramp, unknown a faint tint of the background (so the ground
+// grid still reads through it). Indexed by the cell's byte.
+std::array<Rgb, 256> occupancyPalette() {
+  constexpr Rgb kFree{205, 208, 212};
+  constexpr Rgb kOccupied{18, 18, 22};
+  constexpr Rgb kUnknown{52, 56, 64};
+  std::array<Rgb, 256> palette;
+  for (int byte = 0; byte < 256; ++byte) {
+    const int value = static_cast<std::int8_t>(static_cast<std::uint8_t>(byte));
+    if (value < 0) {
+      palette[byte] = kUnknown;
+      continue;
+    }
+    const double t = std::clamp(
+        static_cast<double>(value - kFreePercent) / (kOccupiedPercent - kFreePercent), 0.0, 1.0);
+    for (int k = 0; k < 3; ++k) {
+      palette[byte][k] =
+          static_cast<unsigned char>(std::lround((1.0 - t) * kFree[k] + t * kOccupied[k]));
+    }
+  }
+  return palette;
+}
+
+// The grid as an RGB image, one texel per cell, cell (0, 0) first: VTK's
+// image order (x fastest) is the grid's row-major order.
+void fillOccupancyImage(const SceneOccupancyGrid& grid, vtkImageData* image) {
+  static const std::array<Rgb, 256> palette = occupancyPalette();
+  image->SetDimensions(static_cast<int>(grid.width), static_cast<int>(grid.height), 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (const std::int8_t cell : grid.cells) {
+    const Rgb& c = palette[static_cast<std::uint8_t>(cell)];
+    out[0] = c[0];
+    out[1] = c[1];
+    out[2] = c[2];
+    out += 3;
+  }
+  image->Modified();
+}
+
 vtkSmartPointer<vtkMatrix4x4> poseMatrix(const ScenePose& pose) {
   auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
   const double c = std::cos(pose.yaw);
@@ -241,13 +298,21 @@ struct Scene3dView::Impl {
   vtkNew<vtkPolyData> footstep_data;
   vtkNew<vtkPolyData> goal_data;
   vtkNew<vtkCylinderSource> cylinder;
-  vtkSmartPointer<vtkActor> grid, robot, cloud, laser, chair, trails, footsteps, goal;
+  vtkNew<vtkPlaneSource> map_plane;
+  vtkNew<vtkImageData> map_image;
+  vtkNew<vtkTexture> map_texture;
+  vtkSmartPointer<vtkActor> grid, robot, cloud, laser, chair, trails, footsteps, goal, map;
   std::vector<vtkSmartPointer<vtkActor>> people;  // pool, grown on demand
   struct ParticleLayer {
     vtkSmartPointer<vtkPolyData> data;
     vtkSmartPointer<vtkActor> actor;
+    bool empty = true;
   };
   std::map<QString, ParticleLayer> particles;
+  std::size_t people_shown = 0;
+  bool map_loaded = false;
+  std::array<bool, kLayerCount> shown{};
+  std::array<QAction*, kLayerCount> layer_actions{};
 
   ScenePose robot_pose;
   std::optional<SceneRobotKind> robot_kind;
@@ -259,6 +324,23 @@ struct Scene3dView::Impl {
   bool render_pending = false;
   double last_render_ms = 0.0;
   std::size_t cloud_points = 0;
+
+  bool isShown(Layer layer) const { return shown[static_cast<std::size_t>(layer)]; }
+
+  // Each actor is visible when its layer is on and it has something to draw.
+  void applyVisibility() {
+    cloud->SetVisibility(isShown(Layer::kCloud));
+    laser->SetVisibility(isShown(Layer::kLaser));
+    map->SetVisibility(isShown(Layer::kMap) && map_loaded);
+    trails->SetVisibility(isShown(Layer::kTrails));
+    footsteps->SetVisibility(isShown(Layer::kFootsteps));
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      people[i]->SetVisibility(isShown(Layer::kPeople) && i < people_shown);
+    }
+    for (auto& [name, layer] : particles) {
+      layer.actor->SetVisibility(isShown(Layer::kParticles) && !layer.empty);
+    }
+  }
 
   // Robot-frame actors: their user matrix is the robot's world pose.
   std::vector<vtkActor*> robotFrameActors() {
@@ -357,8 +439,25 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.cylinder->SetResolution(24);
   d.cylinder->SetHeight(1.0);
   d.cylinder->SetRadius(1.0);
-  for (vtkActor* actor : {d.grid.Get(), d.robot.Get(), d.cloud.Get(), d.laser.Get(), d.chair.Get(),
-                          d.trails.Get(), d.footsteps.Get(), d.goal.Get()}) {
+  // The map: one textured plane, a texel per cell, without smoothing so the
+  // cells stay crisp.
+  d.map_texture->SetInputData(d.map_image);
+  d.map_texture->InterpolateOff();
+  d.map_texture->RepeatOff();
+  d.map_texture->EdgeClampOn();
+  d.map_texture->SetColorModeToDirectScalars();
+  vtkNew<vtkPolyDataMapper> map_mapper;
+  map_mapper->SetInputConnection(d.map_plane->GetOutputPort());
+  map_mapper->ScalarVisibilityOff();
+  d.map = vtkSmartPointer<vtkActor>::New();
+  d.map->SetMapper(map_mapper);
+  d.map->SetTexture(d.map_texture);
+  d.map->GetProperty()->LightingOff();
+  d.map->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  d.map->SetVisibility(false);
+  d.shown.fill(true);
+  for (vtkActor* actor : {d.map.Get(), d.grid.Get(), d.robot.Get(), d.cloud.Get(), d.laser.Get(),
+                          d.chair.Get(), d.trails.Get(), d.footsteps.Get(), d.goal.Get()}) {
     d.renderer->AddActor(actor);
   }
   d.updateGrid();
@@ -378,6 +477,30 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.follow_button->setCheckable(true);
   d.follow_button->setChecked(true);
   d.follow_button->setToolTip(tr("Move the camera with the robot"));
+  auto* layers = new QToolButton(this);
+  layers->setText(tr("Layers"));
+  layers->setObjectName("scene3dLayers");
+  layers->setToolTip(tr("Show or hide the layers of the scene"));
+  layers->setPopupMode(QToolButton::InstantPopup);
+  auto* layer_menu = new QMenu(layers);
+  const std::array<std::pair<Layer, QString>, kLayerCount> layer_names{{
+      {Layer::kCloud, tr("Point cloud")},
+      {Layer::kLaser, tr("Laser")},
+      {Layer::kMap, tr("Occupancy map")},
+      {Layer::kPeople, tr("People")},
+      {Layer::kTrails, tr("Trails")},
+      {Layer::kParticles, tr("Particles")},
+      {Layer::kFootsteps, tr("Footsteps")},
+  }};
+  for (const auto& [layer, name] : layer_names) {
+    QAction* action = layer_menu->addAction(name);
+    action->setCheckable(true);
+    action->setChecked(true);
+    d.layer_actions[static_cast<std::size_t>(layer)] = action;
+    connect(action, &QAction::toggled, this,
+            [this, layer = layer](bool on) { setLayerVisible(layer, on); });
+  }
+  layers->setMenu(layer_menu);
   d.status = new QLabel(this);
   d.status->setObjectName("scene3dStatus");
   connect(top, &QToolButton::clicked, this, [this] { setPreset(Preset::kTop); });
@@ -389,6 +512,7 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   bar->addWidget(top);
   bar->addWidget(behind);
   bar->addWidget(d.follow_button);
+  bar->addWidget(layers);
   bar->addStretch(1);
   bar->addWidget(d.status);
   auto* layout = new QVBoxLayout(this);
@@ -452,15 +576,40 @@ void Scene3dView::setParticles(const QString& name, const SceneParticles& partic
     layer.data = vtkSmartPointer<vtkPolyData>::New();
     layer.actor = makeActor(layer.data, false);
     layer.actor->GetProperty()->SetPointSize(3.0f);
+    layer.actor->GetProperty()->SetLineWidth(1.5f);
     layer.actor->GetProperty()->LightingOff();
     layer.actor->SetUserMatrix(d.robot_matrix);
     d.renderer->AddActor(layer.actor);
     it = d.particles.emplace(name, layer).first;
   }
-  fillPoints(particles.xyz, nullptr, it->second.data);
+  const std::size_t n = particles.xyz.size() / 3;
+  if (n > 0 && particles.yaw.size() == n) {
+    // Pose arrows on the particle's height: a shaft along the heading and a
+    // two-stroke head, all lines of one poly data.
+    MeshBuilder arrows;
+    const Rgb unused{0, 0, 0};  // the actor's colour is the set's
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = particles.xyz[3 * i];
+      const double y = particles.xyz[3 * i + 1];
+      const double z = particles.xyz[3 * i + 2];
+      const double yaw = particles.yaw[i];
+      const double tx = x + kArrowLength * std::cos(yaw);
+      const double ty = y + kArrowLength * std::sin(yaw);
+      arrows.segment(x, y, tx, ty, z, unused);
+      for (const double side : {-1.0, 1.0}) {
+        const double back = yaw + M_PI + side * 0.45;
+        arrows.segment(tx, ty, tx + kArrowHead * std::cos(back), ty + kArrowHead * std::sin(back),
+                       z, unused);
+      }
+    }
+    arrows.build(it->second.data);
+  } else {
+    fillPoints(particles.xyz, nullptr, it->second.data);
+  }
   it->second.actor->GetProperty()->SetColor(particles.color.redF(), particles.color.greenF(),
                                             particles.color.blueF());
-  it->second.actor->SetVisibility(!particles.xyz.empty());
+  it->second.empty = n == 0;
+  d.applyVisibility();
   scheduleRender();
 }
 
@@ -478,10 +627,9 @@ void Scene3dView::setPeople(const std::vector<ScenePerson>& people) {
     d.people.push_back(actor);
   }
   MeshBuilder trails;
-  for (std::size_t i = 0; i < d.people.size(); ++i) {
+  d.people_shown = people.size();
+  for (std::size_t i = 0; i < people.size(); ++i) {
     vtkActor* actor = d.people[i];
-    actor->SetVisibility(i < people.size());
-    if (i >= people.size()) continue;
     const ScenePerson& person = people[i];
     actor->SetScale(person.radius, person.height, person.radius);
     actor->SetPosition(person.x, person.y, 0.5 * person.height);
@@ -490,6 +638,7 @@ void Scene3dView::setPeople(const std::vector<ScenePerson>& people) {
     trails.polyline(person.trail, 0.02, rgbOf(person.color.lighter(120)));
   }
   trails.build(d.trail_data);
+  d.applyVisibility();
   scheduleRender();
 }
 
@@ -517,6 +666,51 @@ void Scene3dView::setGoal(const std::optional<QPointF>& goal) {
     mesh.build(d.goal_data);
   }
   scheduleRender();
+}
+
+void Scene3dView::setOccupancyGrid(const SceneOccupancyGrid& grid) {
+  Impl& d = *impl_;
+  d.map_loaded = !grid.empty() && grid.resolution > 0.0;
+  if (d.map_loaded) {
+    fillOccupancyImage(grid, d.map_image);
+    const double x0 = grid.origin_x;
+    const double y0 = grid.origin_y;
+    d.map_plane->SetOrigin(x0, y0, kMapHeight);
+    d.map_plane->SetPoint1(x0 + grid.width * grid.resolution, y0, kMapHeight);
+    d.map_plane->SetPoint2(x0, y0 + grid.height * grid.resolution, kMapHeight);
+  }
+  d.applyVisibility();
+  scheduleRender();
+}
+
+void Scene3dView::setOccupancyGridPose(const ScenePose& world_from_grid) {
+  impl_->map->SetUserMatrix(poseMatrix(world_from_grid));
+  scheduleRender();
+}
+
+void Scene3dView::setLayerVisible(Layer layer, bool visible) {
+  Impl& d = *impl_;
+  const auto index = static_cast<std::size_t>(layer);
+  d.shown[index] = visible;
+  if (QAction* action = d.layer_actions[index];
+      action != nullptr && action->isChecked() != visible) {
+    action->setChecked(visible);
+  }
+  d.applyVisibility();
+  scheduleRender();
+}
+
+bool Scene3dView::layerVisible(Layer layer) const { return impl_->isShown(layer); }
+
+std::vector<std::string> Scene3dView::layerNames() {
+  return {kLayerNames.begin(), kLayerNames.end()};
+}
+
+std::optional<Scene3dView::Layer> Scene3dView::layerNamed(const std::string& name) {
+  for (std::size_t i = 0; i < kLayerNames.size(); ++i) {
+    if (name == kLayerNames[i]) return static_cast<Layer>(i);
+  }
+  return std::nullopt;
 }
 
 void Scene3dView::setPreset(Preset preset) {

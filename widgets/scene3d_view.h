@@ -1,8 +1,9 @@
 // The 3D scene of the console: the robot, its depth cloud and laser points,
 // the tracked people with their trails, the wheelchair, particle sets,
-// footsteps and the goal, over a ground grid. VTK (QVTKOpenGLNativeWidget)
+// footsteps and the goal, over a ground grid and an occupancy map. VTK (QVTKOpenGLNativeWidget)
 // stays behind a pimpl. Mouse: left drag orbits, middle (or shift + left)
-// pans, the wheel zooms; the toolbar has the preset views.
+// pans, the wheel zooms; the toolbar has the preset views and a menu that
+// shows or hides each layer.
 //
 // The application must call Scene3dView::useVtkSurfaceFormat() before
 // constructing QApplication, and needs an X server (Xvfb in tests): VTK does
@@ -14,6 +15,7 @@
 #include <QWidget>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "widgets/scene3d_types.h"
@@ -30,6 +32,9 @@ class Scene3dView : public QWidget {
     kTop,          // straight down on the robot, forward up, orthographic
     kBehindRobot,  // perspective, from behind and above the robot
   };
+
+  // The layers the operator can hide; all are shown at the start.
+  enum class Layer { kCloud, kLaser, kMap, kPeople, kTrails, kParticles, kFootsteps };
 
   explicit Scene3dView(QWidget* parent = nullptr);
   ~Scene3dView() override;
@@ -50,6 +55,20 @@ class Scene3dView : public QWidget {
   void setPeople(const std::vector<ScenePerson>& people);
   void setFootsteps(const std::vector<SceneFootstep>& footsteps);
   void setGoal(const std::optional<QPointF>& goal);
+  // The grid in its own frame, on the floor just below the other layers:
+  // occupied cells dark, free light, unknown faint. Rebuilds its texture, so
+  // call it when a new map arrives (1 Hz), not per frame. An empty grid hides it.
+  void setOccupancyGrid(const SceneOccupancyGrid& grid);
+  // Places the grid: world frame <- grid frame (for SLAM, odom <- map).
+  // Cheap (one matrix); identity until called.
+  void setOccupancyGridPose(const ScenePose& world_from_grid);
+
+  void setLayerVisible(Layer layer, bool visible);
+  bool layerVisible(Layer layer) const;
+  // Short names for the command line ("cloud", "laser", "map", "people",
+  // "trails", "particles", "footsteps").
+  static std::vector<std::string> layerNames();
+  static std::optional<Layer> layerNamed(const std::string& name);
 
   // Moves the camera to a preset around the robot's current pose.
   void setPreset(Preset preset);

@@ -53,6 +53,10 @@ TEST(ConsoleAppTest, UsageErrorsExitWithCode2AndAMessage) {
   EXPECT_TRUE(bad_key.output.contains("no.such.key")) << bad_key.output.toStdString();
   const ConsoleRun lone = runConsole({"--screenshot", "x.png"}, 20000);
   EXPECT_EQ(lone.exit_code, 2) << lone.output.toStdString();
+  // An unknown 3D layer names the layers there are.
+  const ConsoleRun layer = runConsole({"--hide-layer", "walls"}, 20000);
+  EXPECT_EQ(layer.exit_code, 2) << layer.output.toStdString();
+  EXPECT_TRUE(layer.output.contains("map")) << layer.output.toStdString();
 }
 
 TEST(ConsoleAppTest, ConnectErrorsNameTheProblem) {

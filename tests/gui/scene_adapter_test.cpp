@@ -118,5 +118,83 @@ TEST(SceneAdapterTest, PeopleAreColouredByUserAndKeepTrails) {
   EXPECT_EQ(people[0].trail.size(), 3);  // stamps 3, 4 and 12.5
 }
 
+TEST(SceneAdapterTest, MapFromOdomIsPoseTimesInverseOdometry) {
+  msg::MapPose pose;
+  pose.pose = {2.0, 1.0, 0.5 * M_PI};        // base in the map
+  pose.odometry = {1.0, -1.0, 0.25 * M_PI};  // base in odom at the same scan
+  const Pose2D map_from_odom = mapFromOdom(pose);
+  // map <- odom applied to the base's odom pose gives its map pose.
+  const Pose2D base_in_map = map_from_odom.compose(pose.odometry);
+  EXPECT_NEAR(base_in_map.x, 2.0, 1e-9);
+  EXPECT_NEAR(base_in_map.y, 1.0, 1e-9);
+  EXPECT_NEAR(base_in_map.yaw, 0.5 * M_PI, 1e-9);
+  EXPECT_NEAR(map_from_odom.yaw, 0.25 * M_PI, 1e-9);
+
+  // The scene (odom) <- map places the base's map position where odometry has it,
+  // and a point 1 m ahead of the base in the map 1 m ahead of it in odom.
+  const widgets::ScenePose scene = sceneFromMap(pose);
+  const Pose2D odom_from_map{scene.x, scene.y, scene.yaw};
+  const Eigen::Vector2d base = odom_from_map.transformPoint({2.0, 1.0});
+  EXPECT_NEAR(base.x(), 1.0, 1e-9);
+  EXPECT_NEAR(base.y(), -1.0, 1e-9);
+  // 1 m ahead of the base in the map is +y there (yaw 90 deg); in odom the base
+  // heads 45 deg.
+  const Eigen::Vector2d ahead = odom_from_map.transformPoint({2.0, 2.0});
+  EXPECT_NEAR(ahead.x(), 1.0 + std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(ahead.y(), -1.0 + std::sqrt(0.5), 1e-9);
+}
+
+TEST(SceneAdapterTest, MapFromOdomIsIdentityWhileTheMapMatchesTheOdometry) {
+  msg::MapPose pose;
+  pose.pose = {3.0, -2.0, 1.0};
+  pose.odometry = pose.pose;
+  const widgets::ScenePose scene = sceneFromMap(pose);
+  EXPECT_NEAR(scene.x, 0.0, 1e-9);
+  EXPECT_NEAR(scene.y, 0.0, 1e-9);
+  EXPECT_NEAR(scene.yaw, 0.0, 1e-9);
+}
+
+TEST(SceneAdapterTest, OccupancyGridKeepsTheCellsAndRejectsInconsistentSizes) {
+  msg::OccupancyMap map;
+  map.width = 3;
+  map.height = 2;
+  map.resolution = 0.1;
+  map.origin_x = -1.0;
+  map.origin_y = 2.0;
+  map.cells = {-1, 0, 100, 50, 0, -1};
+  const widgets::SceneOccupancyGrid grid = occupancyGrid(map);
+  ASSERT_FALSE(grid.empty());
+  EXPECT_EQ(grid.width, 3u);
+  EXPECT_EQ(grid.height, 2u);
+  EXPECT_DOUBLE_EQ(grid.resolution, 0.1);
+  EXPECT_DOUBLE_EQ(grid.origin_x, -1.0);
+  EXPECT_DOUBLE_EQ(grid.origin_y, 2.0);
+  EXPECT_EQ(grid.cells, map.cells);
+  map.cells.pop_back();
+  EXPECT_TRUE(occupancyGrid(map).empty());
+  map.cells.push_back(0);
+  map.resolution = 0.0;
+  EXPECT_TRUE(occupancyGrid(map).empty());
+}
+
+TEST(SceneAdapterTest, BarParticlesKeepTheirHeadingsForPoseArrows) {
+  msg::ParticleSet set;
+  set.filter = "wheelchair_bar";
+  set.has_yaw = true;
+  set.particles.resize(2);
+  set.particles[0].position = {0.4, 0.1, 0.95};
+  set.particles[0].yaw = 0.3;
+  set.particles[1].yaw = -0.2;
+  widgets::SceneParticles points = particlePoints(set);
+  ASSERT_EQ(points.yaw.size(), 2u);
+  EXPECT_FLOAT_EQ(points.yaw[0], 0.3f);
+  EXPECT_FLOAT_EQ(points.yaw[1], -0.2f);
+  set.filter = "face";
+  set.has_yaw = false;
+  points = particlePoints(set);
+  EXPECT_TRUE(points.yaw.empty());
+  EXPECT_EQ(points.xyz.size(), 6u);
+}
+
 }  // namespace
 }  // namespace attendant::gui
