@@ -136,6 +136,7 @@ int runConsole(int argc, char** argv) {
     window.sceneView()->setLayerVisible(*widgets::Scene3dView::layerNamed(name), false);
   }
   window.show();
+  controller.setSceneRate(options.scene_rate_hz);
   controller.startRefresh();
   std::unique_ptr<ScreenshotRunner> runner;
   if (screenshot) {

@@ -160,6 +160,11 @@ std::uint64_t ConsoleController::emergencyStop() {
   return sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_EMERGENCY_STOP)));
 }
 
+void ConsoleController::setSceneRate(double hz) {
+  scene_rate_hz_ = hz;
+  scene_->setMaxRate(hz);
+}
+
 void ConsoleController::refresh() {
   QElapsedTimer work;
   work.start();
@@ -282,6 +287,7 @@ void ConsoleController::backendRestarted(const QString& source_title) {
   overlays_ = std::make_unique<CameraOverlayFeeder>(config, behavior);
   SceneFeeder::clear(*window_.sceneView());
   scene_ = std::make_unique<SceneFeeder>(config, behavior);
+  scene_->setMaxRate(scene_rate_hz_);
   pending_commands_.clear();
   shown_speech_.clear();
   diagnostics_.reset();

@@ -43,6 +43,9 @@ class ConsoleController : public QObject {
   void setRealtimeRate(double factor);
   double realtimeRate() const { return realtime_rate_; }
   bool paused() const { return paused_; }
+  // The 3D scene is updated (and rendered) at most this often, Hz; 0, the
+  // default, every refresh (see SceneFeeder).
+  void setSceneRate(double hz);
   // Starts the refresh timer (period in ms).
   void startRefresh(int period_ms = 33);
   // Drains the bridge and updates every view once; the timer calls it, and
@@ -106,6 +109,7 @@ class ConsoleController : public QObject {
   QString source_title_;
   BackendBridge bridge_;
   std::unique_ptr<SceneFeeder> scene_;
+  double scene_rate_hz_ = 0.0;
   std::unique_ptr<CameraOverlayFeeder> overlays_;
   // The fusion's rule file, loaded here only to draw its fuzzy sets; null
   // when it cannot be loaded (the panel then stays empty).

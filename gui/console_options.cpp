@@ -67,6 +67,10 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
   app.add_option("--hide-layer", options->hidden_layers,
                  "3D scene layer to start hidden (repeatable); the Layers menu shows it again")
       ->check(CLI::IsMember(widgets::Scene3dView::layerNames()));
+  app.add_option("--scene-rate", options->scene_rate_hz,
+                 "3D scene updates (renders) per second at most, 0 for every refresh (30 Hz); "
+                 "a render under Mesa llvmpipe costs more than the rest of a frame")
+      ->check(CLI::Range(0.0, 60.0));
   auto* shot = app.add_option("--screenshot", options->screenshot_path,
                               "Save the whole window as PNG to this path, then exit");
   auto* after = app.add_option("--screenshot-after", options->screenshot_after_s,

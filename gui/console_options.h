@@ -27,6 +27,7 @@ struct ConsoleOptions {
   std::string layout_file;               // an INI file for the dock layout instead of QSettings
   // 3D scene layers to start hidden (Scene3dView::layerNames()).
   std::vector<std::string> hidden_layers;
+  double scene_rate_hz = 15.0;  // 3D scene updates per second at most; 0: every refresh
   std::string screenshot_path;
   double screenshot_after_s = 0.0;  // simulated seconds
 };

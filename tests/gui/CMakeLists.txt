@@ -11,6 +11,7 @@ attendant_test(test_console
     frame_work_meter_test.cpp
     parameter_adapter_test.cpp
     scene_adapter_test.cpp
+    scene_feeder_test.cpp
     session_review_test.cpp
     session_rerun_test.cpp
     simulation_controller_test.cpp
