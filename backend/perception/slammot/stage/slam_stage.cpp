@@ -5,6 +5,7 @@
 #include "backend/msgs/slam_topics.h"
 
 namespace attendant::perception {
+
 msg::OccupancyMap toOccupancyMap(const OccupancyGrid& grid, Stamp stamp) {
   msg::OccupancyMap map;
   map.header = {stamp, frames::kMap};
@@ -41,8 +42,6 @@ Status SlamStage::connect(StageContext& context) {
   options.grid.resolution = context.config().getDouble("slammot.pipeline.resolution");
   if (Status valid = options.validate(); !valid.isOk()) return valid;
   slammot_.emplace(options);
-  // The map frame is where the robot started: the first scan is placed at
-  // the odometry pose of its time (odom and map coincide at the start).
   applyConfig(context.config());
   scans_ = context.input(topics::kLaserScan, 8);
   odometry_ = context.input(topics::kOdometry, 16);
@@ -75,6 +74,8 @@ void SlamStage::update(Stamp /*now*/) {
     // by up to 2 cm, and a match would fold that lag into map <- odom.
     const auto odom = odometry_history_.at(scan->header.stamp);
     if (!odom) continue;
+    // The map frame is where the robot started: the first scan is placed at
+    // the odometry pose of its time (odom and map coincide at the start).
     if (scans_done_ == 0) slammot_->startMapping(*odom);
     ++scans_done_;
     msg::MapPose pose;
