@@ -49,38 +49,34 @@ void SlamSummary::pairWaiting() {
     const double span = (b.stamp - a.stamp).toSeconds();
     const double w = span > 0.0 ? (t - a.stamp).toSeconds() / span : 0.0;
     const Pose2D step = a.pose.inverse().compose(b.pose);
-    pairs_.push_back({pose, a.pose.compose({w * step.x, w * step.y, w * step.yaw})});
+    add(pose, a.pose.compose({w * step.x, w * step.y, w * step.yaw}));
   }
   waiting_ = std::move(still_waiting);
 }
 
+void SlamSummary::add(const msg::MapPose& estimate, const Pose2D& truth) {
+  if (!map_from_world_) {
+    map_from_world_ = estimate.pose.compose(truth.inverse());
+    odom_from_world_ = estimate.odometry.compose(truth.inverse());
+  }
+  const double e =
+      (estimate.pose.position() - map_from_world_->transformPoint(truth.position())).norm();
+  const double o =
+      (estimate.odometry.position() - odom_from_world_.transformPoint(truth.position())).norm();
+  ++sums_.poses;
+  sums_.matched += estimate.matched ? 1 : 0;
+  sums_.ate_rmse_m += e * e;
+  sums_.odometry_ate_rmse_m += o * o;
+  sums_.ate_max_m = std::max(sums_.ate_max_m, e);
+}
+
 SlamErrors SlamSummary::errors() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  SlamErrors out;
-  if (pairs_.empty()) return out;
-  // map <- world at the first scan; the odometry's frame the same way.
-  const Pose2D map_from_world =
-      pairs_.front().estimate.pose.compose(pairs_.front().truth.inverse());
-  const Pose2D odom_from_world =
-      pairs_.front().estimate.odometry.compose(pairs_.front().truth.inverse());
-  double sq = 0.0;
-  double odom_sq = 0.0;
-  for (const Pair& pair : pairs_) {
-    const double e =
-        (pair.estimate.pose.position() - map_from_world.transformPoint(pair.truth.position()))
-            .norm();
-    const double o =
-        (pair.estimate.odometry.position() - odom_from_world.transformPoint(pair.truth.position()))
-            .norm();
-    sq += e * e;
-    odom_sq += o * o;
-    out.ate_max_m = std::max(out.ate_max_m, e);
-    out.matched += pair.estimate.matched ? 1 : 0;
-  }
-  out.poses = pairs_.size();
-  const double n = static_cast<double>(pairs_.size());
-  out.ate_rmse_m = std::sqrt(sq / n);
-  out.odometry_ate_rmse_m = std::sqrt(odom_sq / n);
+  SlamErrors out = sums_;
+  if (out.poses == 0) return out;
+  const double n = static_cast<double>(out.poses);
+  out.ate_rmse_m = std::sqrt(sums_.ate_rmse_m / n);
+  out.odometry_ate_rmse_m = std::sqrt(sums_.odometry_ate_rmse_m / n);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "backend/msgs/slam_msgs.h"
@@ -37,21 +38,22 @@ class SlamSummary {
   void addTo(nlohmann::json* metrics) const;
 
  private:
-  struct Pair {
-    msg::MapPose estimate;
-    Pose2D truth;
-  };
   struct StampedPose {
     Stamp stamp;
     Pose2D pose;
   };
   static constexpr std::size_t kTruthHistory = 64;  // about 2 s at 30 Hz
   void pairWaiting();                               // with mutex_ held
+  // Scores one scan's pose against the truth at its stamp (mutex_ held).
+  void add(const msg::MapPose& estimate, const Pose2D& truth);
 
   mutable std::mutex mutex_;
   std::deque<StampedPose> truths_;
   std::vector<msg::MapPose> waiting_;  // not yet bracketed by two truths
-  std::vector<Pair> pairs_;
+  // map <- world and odom <- world, tied at the first scored pose.
+  std::optional<Pose2D> map_from_world_;
+  Pose2D odom_from_world_;
+  SlamErrors sums_;  // ate_rmse_m / odometry_ate_rmse_m hold sums of squares here
 };
 
 }  // namespace attendant

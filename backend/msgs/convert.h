@@ -17,6 +17,8 @@ namespace attendant::msg {
 template <typename Native>
 struct ProtoOf;  // specialised below for every native message
 
+// Declares a native message's schema type and its two converters; every
+// *_convert.h uses it for its own messages.
 #define ATTENDANT_PROTO_OF(NATIVE, PROTO)     \
   template <>                                 \
   struct ProtoOf<NATIVE> {                    \
@@ -40,8 +42,6 @@ ATTENDANT_PROTO_OF(Speech, ::attendant::Speech);
 ATTENDANT_PROTO_OF(Event, ::attendant::Event);
 ATTENDANT_PROTO_OF(Diagnostics, ::attendant::Diagnostics);
 ATTENDANT_PROTO_OF(AttitudeMonitor, ::attendant::AttitudeMonitor);
-
-#undef ATTENDANT_PROTO_OF
 
 void toProto(Stamp in, ::google::protobuf::Timestamp* out);
 Stamp fromProto(const ::google::protobuf::Timestamp& in);

@@ -8,23 +8,13 @@
 
 namespace attendant::msg {
 
-#define ATTENDANT_ESCORT_PROTO_OF(NATIVE, PROTO) \
-  template <>                                    \
-  struct ProtoOf<NATIVE> {                       \
-    using type = PROTO;                          \
-  };                                             \
-  void toProto(const NATIVE& in, PROTO* out);    \
-  NATIVE fromProto(const PROTO& in)
-
-ATTENDANT_ESCORT_PROTO_OF(ObstacleEstimate, ::attendant::ObstacleEstimate);
+ATTENDANT_PROTO_OF(ObstacleEstimate, ::attendant::ObstacleEstimate);
 // fromProto throws std::invalid_argument when the packed arrays differ in length.
-ATTENDANT_ESCORT_PROTO_OF(ParticleSet, ::attendant::ParticleSet);
-ATTENDANT_ESCORT_PROTO_OF(WheelchairEstimate, ::attendant::WheelchairEstimate);
-ATTENDANT_ESCORT_PROTO_OF(FaceEstimate, ::attendant::FaceEstimate);
+ATTENDANT_PROTO_OF(ParticleSet, ::attendant::ParticleSet);
+ATTENDANT_PROTO_OF(WheelchairEstimate, ::attendant::WheelchairEstimate);
+ATTENDANT_PROTO_OF(FaceEstimate, ::attendant::FaceEstimate);
 // fromProto throws std::invalid_argument when the point arrays differ in length.
-ATTENDANT_ESCORT_PROTO_OF(Gesture, ::attendant::Gesture);
-ATTENDANT_ESCORT_PROTO_OF(GaitState, ::attendant::GaitState);
-
-#undef ATTENDANT_ESCORT_PROTO_OF
+ATTENDANT_PROTO_OF(Gesture, ::attendant::Gesture);
+ATTENDANT_PROTO_OF(GaitState, ::attendant::GaitState);
 
 }  // namespace attendant::msg

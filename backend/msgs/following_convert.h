@@ -8,19 +8,9 @@
 
 namespace attendant::msg {
 
-#define ATTENDANT_FOLLOWING_PROTO_OF(NATIVE, PROTO) \
-  template <>                                       \
-  struct ProtoOf<NATIVE> {                          \
-    using type = PROTO;                             \
-  };                                                \
-  void toProto(const NATIVE& in, PROTO* out);       \
-  NATIVE fromProto(const PROTO& in)
-
-ATTENDANT_FOLLOWING_PROTO_OF(PeopleTracks, ::attendant::PeopleTracks);
-ATTENDANT_FOLLOWING_PROTO_OF(ModalityScores, ::attendant::ModalityScores);
-ATTENDANT_FOLLOWING_PROTO_OF(FusionResult, ::attendant::FusionResult);
-ATTENDANT_FOLLOWING_PROTO_OF(FollowState, ::attendant::FollowState);
-
-#undef ATTENDANT_FOLLOWING_PROTO_OF
+ATTENDANT_PROTO_OF(PeopleTracks, ::attendant::PeopleTracks);
+ATTENDANT_PROTO_OF(ModalityScores, ::attendant::ModalityScores);
+ATTENDANT_PROTO_OF(FusionResult, ::attendant::FusionResult);
+ATTENDANT_PROTO_OF(FollowState, ::attendant::FollowState);
 
 }  // namespace attendant::msg

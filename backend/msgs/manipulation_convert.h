@@ -8,18 +8,8 @@
 
 namespace attendant::msg {
 
-#define ATTENDANT_MANIPULATION_PROTO_OF(NATIVE, PROTO) \
-  template <>                                          \
-  struct ProtoOf<NATIVE> {                             \
-    using type = PROTO;                                \
-  };                                                   \
-  void toProto(const NATIVE& in, PROTO* out);          \
-  NATIVE fromProto(const PROTO& in)
-
-ATTENDANT_MANIPULATION_PROTO_OF(DetectedObjects, ::attendant::DetectedObjects);
-ATTENDANT_MANIPULATION_PROTO_OF(ArmCommand, ::attendant::ArmCommand);
-ATTENDANT_MANIPULATION_PROTO_OF(ArmState, ::attendant::ArmState);
-
-#undef ATTENDANT_MANIPULATION_PROTO_OF
+ATTENDANT_PROTO_OF(DetectedObjects, ::attendant::DetectedObjects);
+ATTENDANT_PROTO_OF(ArmCommand, ::attendant::ArmCommand);
+ATTENDANT_PROTO_OF(ArmState, ::attendant::ArmState);
 
 }  // namespace attendant::msg

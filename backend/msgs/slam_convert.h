@@ -9,17 +9,7 @@
 
 namespace attendant::msg {
 
-#define ATTENDANT_SLAM_PROTO_OF(NATIVE, PROTO) \
-  template <>                                  \
-  struct ProtoOf<NATIVE> {                     \
-    using type = PROTO;                        \
-  };                                           \
-  void toProto(const NATIVE& in, PROTO* out);  \
-  NATIVE fromProto(const PROTO& in)
-
-ATTENDANT_SLAM_PROTO_OF(MapPose, ::attendant::MapPose);
-ATTENDANT_SLAM_PROTO_OF(OccupancyMap, ::foxglove::Grid);
-
-#undef ATTENDANT_SLAM_PROTO_OF
+ATTENDANT_PROTO_OF(MapPose, ::attendant::MapPose);
+ATTENDANT_PROTO_OF(OccupancyMap, ::foxglove::Grid);
 
 }  // namespace attendant::msg

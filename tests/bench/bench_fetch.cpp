@@ -7,43 +7,20 @@
 #include <memory>
 
 #include "backend/perception/escort/floor_object_detector.h"
-#include "backend/sim/camera_rig.h"
+#include "tests/support/fetch_scene.h"
 
 namespace attendant {
 namespace {
 
-struct FetchFrame {
-  sim::CameraCapture capture;
-  perception::RgbdImages images;
-};
-
-std::unique_ptr<FetchFrame> renderFetchFrame() {
-  sim::Scenario scenario;
-  scenario.robot.type = sim::RobotType::kHumanoidWheelchair;
-  scenario.walls.push_back({{4.2, -4}, {4.2, 4}, 0.2, 2.5});
-  sim::BoxObstacle cabinet;
-  cabinet.name = "cabinet";
-  cabinet.center = {2.6, 1.1};
-  cabinet.size = {1.0, 0.5, 0.9};
-  scenario.boxes.push_back(cabinet);
-  sim::PickableObject bottle;
-  bottle.name = "bottle";
-  bottle.position = {2.2, -0.3, 0.0};
-  bottle.radius = 0.035;
-  bottle.height = 0.22;
-  scenario.objects.push_back(bottle);
-  sim::CameraRig rig(scenario, Rng(5));
-  auto frame = std::make_unique<FetchFrame>();
-  frame->capture = rig.capture(Stamp(), Pose2D{}, std::nullopt, 0.9, {});
-  frame->images = perception::wrapImages(frame->capture.color, frame->capture.depth).value();
+std::unique_ptr<testing::FetchFrame> renderFetchFrame() {
+  auto frame = std::make_unique<testing::FetchFrame>();
+  testing::renderFetchScene({testing::bottleAt(2.2, -0.3)}, frame.get());
   return frame;
 }
 
 void BM_FloorObjectDetection(benchmark::State& state) {
-  static const std::unique_ptr<FetchFrame> frame = renderFetchFrame();
-  const sim::CameraMount mount = sim::cameraMountFor(sim::RobotType::kHumanoidWheelchair);
-  const perception::RgbdGeometry geometry(
-      {}, perception::baseFromOpticalMount(mount.offset, mount.pitch));
+  static const std::unique_ptr<testing::FetchFrame> frame = renderFetchFrame();
+  const perception::RgbdGeometry geometry = testing::humanoidCameraGeometry();
   perception::FloorObjectDetector detector({});
   int candidates = 0;
   std::size_t found = 0;

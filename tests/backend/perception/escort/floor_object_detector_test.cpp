@@ -4,55 +4,21 @@
 
 #include <gtest/gtest.h>
 
-#include "backend/perception/escort/rgbd_geometry.h"
-#include "backend/sim/camera_rig.h"
+#include "tests/support/fetch_scene.h"
 
 namespace attendant::perception {
 namespace {
 
-struct Rendered {
-  sim::CameraCapture capture;
-  RgbdImages images;
-};
-
-// The humanoid at the origin facing +x, nothing but the floor, a far wall,
-// a cabinet to the left and the given objects.
-Rendered render(const std::vector<sim::PickableObject>& objects) {
-  sim::Scenario scenario;
-  scenario.robot.type = sim::RobotType::kHumanoidWheelchair;
-  scenario.walls.push_back({{4.2, -4}, {4.2, 4}, 0.2, 2.5});
-  sim::BoxObstacle cabinet;
-  cabinet.name = "cabinet";
-  cabinet.center = {2.6, 1.1};
-  cabinet.size = {1.0, 0.5, 0.9};
-  scenario.boxes.push_back(cabinet);
-  scenario.objects = objects;
-  sim::CameraRig rig(scenario, Rng(5));
-  Rendered out;
-  out.capture = rig.capture(Stamp(), Pose2D{}, std::nullopt, 0.9, {});
-  out.images = wrapImages(out.capture.color, out.capture.depth).value();
-  return out;
-}
-
-RgbdGeometry humanoidGeometry() {
-  const sim::CameraMount mount = sim::cameraMountFor(sim::RobotType::kHumanoidWheelchair);
-  return RgbdGeometry(PinholeIntrinsics{}, baseFromOpticalMount(mount.offset, mount.pitch));
-}
-
-sim::PickableObject bottleAt(double x, double y) {
-  sim::PickableObject bottle;
-  bottle.name = "bottle";
-  bottle.position = {x, y, 0.0};
-  bottle.radius = 0.035;
-  bottle.height = 0.22;
-  return bottle;
-}
+using testing::bottleAt;
+using testing::FetchFrame;
 
 TEST(FloorObjectDetectorTest, FindsABottleOnTheFloorAndNotTheWallOrTheCabinet) {
-  const Rendered frame = render({bottleAt(2.2, -0.3)});
+  FetchFrame frame;
+  testing::renderFetchScene({bottleAt(2.2, -0.3)}, &frame);
   FloorObjectDetector detector(FloorObjectOptions{});
   int candidates = 0;
-  const auto objects = detector.detect(frame.images.depth_mm, humanoidGeometry(), &candidates);
+  const auto objects =
+      detector.detect(frame.images.depth_mm, testing::humanoidCameraGeometry(), &candidates);
   EXPECT_GT(candidates, 100);  // the wall and the cabinet are above the floor too
   ASSERT_EQ(objects.size(), 1u);
   // The visible half of the cylinder: its centroid is a little nearer than the axis.
@@ -64,22 +30,25 @@ TEST(FloorObjectDetectorTest, FindsABottleOnTheFloorAndNotTheWallOrTheCabinet) {
 }
 
 TEST(FloorObjectDetectorTest, TwoObjectsComeNearestFirstAndNothingIsFoundOnABareFloor) {
-  const Rendered two = render({bottleAt(3.0, 0.4), bottleAt(2.0, -0.5)});
+  FetchFrame two;
+  testing::renderFetchScene({bottleAt(3.0, 0.4), bottleAt(2.0, -0.5)}, &two);
   FloorObjectDetector detector(FloorObjectOptions{});
-  const auto objects = detector.detect(two.images.depth_mm, humanoidGeometry());
+  const auto objects = detector.detect(two.images.depth_mm, testing::humanoidCameraGeometry());
   ASSERT_EQ(objects.size(), 2u);
   EXPECT_NEAR(objects[0].centroid.y(), -0.5, 0.03);
   EXPECT_NEAR(objects[1].centroid.y(), 0.4, 0.03);
 
-  const Rendered bare = render({});
-  EXPECT_TRUE(detector.detect(bare.images.depth_mm, humanoidGeometry()).empty());
+  FetchFrame bare;
+  testing::renderFetchScene({}, &bare);
+  EXPECT_TRUE(detector.detect(bare.images.depth_mm, testing::humanoidCameraGeometry()).empty());
 }
 
 TEST(FloorObjectDetectorTest, AnObjectBelowTheViewIsNotSeen) {
   // The head camera looks down at 28 deg: the floor closer than about 1.2 m is out of view.
-  const Rendered frame = render({bottleAt(0.7, 0.0)});
+  FetchFrame frame;
+  testing::renderFetchScene({bottleAt(0.7, 0.0)}, &frame);
   FloorObjectDetector detector(FloorObjectOptions{});
-  EXPECT_TRUE(detector.detect(frame.images.depth_mm, humanoidGeometry()).empty());
+  EXPECT_TRUE(detector.detect(frame.images.depth_mm, testing::humanoidCameraGeometry()).empty());
 }
 
 }  // namespace
