@@ -3,10 +3,11 @@ attendant_module(attendant_apps_common
     run_summary.cpp
     escort_summary.cpp
     slam_summary.cpp
+    tracking_summary.cpp
     escort_stop_metrics.cpp
     backend_app.cpp
   DEPENDS
-    attendant_runtime attendant_sim attendant_io_transport attendant_io_session CLI11::CLI11
+    attendant_runtime attendant_perception_people attendant_sim attendant_io_transport attendant_io_session CLI11::CLI11
     nlohmann_json::nlohmann_json)
 target_compile_definitions(attendant_apps_common PRIVATE ATTENDANT_VERSION="${PROJECT_VERSION}")
 

@@ -49,6 +49,7 @@ RunSummary::RunSummary(Backend& backend) : backend_(backend) {
   subscribeFollowing(backend);
   escort_.subscribe(backend, &subscriptions_);
   slam_.subscribe(backend, &subscriptions_);
+  tracking_.subscribe(backend, &subscriptions_);
 }
 
 void RunSummary::subscribeFollowing(Backend& backend) {
@@ -136,6 +137,7 @@ nlohmann::json RunSummary::toJson(const std::string& scenario, double wall_time_
   addFollowingMetrics(&metrics, &document);
   escort_.addTo(scenario, &metrics, &document);
   slam_.addTo(&metrics);
+  tracking_.addTo(&metrics);
   document["metrics"] = metrics;
   return document;
 }

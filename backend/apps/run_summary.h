@@ -11,6 +11,7 @@
 
 #include "backend/apps/escort_summary.h"
 #include "backend/apps/slam_summary.h"
+#include "backend/apps/tracking_summary.h"
 #include "backend/control/following/follow_metrics.h"
 #include "backend/runtime/backend.h"
 
@@ -53,6 +54,7 @@ class RunSummary {
   control::FollowMetricsRecorder following_;  // guarded by mutex_
   EscortSummary escort_;                      // locks itself
   SlamSummary slam_;                          // locks itself
+  TrackingSummary tracking_;                  // locks itself
   std::vector<Subscription> subscriptions_;
 };
 

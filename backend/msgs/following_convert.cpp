@@ -167,6 +167,8 @@ void toProto(const FollowState& in, ::attendant::FollowState* out) {
   out->set_search_phase(in.search_phase);
   out->set_target_x(in.target_x);
   out->set_target_y(in.target_y);
+  out->set_steer_x(in.steer_x);
+  out->set_steer_y(in.steer_y);
 }
 
 FollowState fromProto(const ::attendant::FollowState& in) {
@@ -190,6 +192,8 @@ FollowState fromProto(const ::attendant::FollowState& in) {
   out.search_phase = in.search_phase();
   out.target_x = in.target_x();
   out.target_y = in.target_y();
+  out.steer_x = in.steer_x();
+  out.steer_y = in.steer_y();
   return out;
 }
 

@@ -86,14 +86,22 @@ struct FollowState {
   double linear = 0.0;         // m/s
   double angular = 0.0;        // rad/s
   double user_speed = 0.0;     // m/s
-  double goal_x = 0.0;         // m, odom
-  double goal_y = 0.0;         // m, odom
+  // m, odom: where the robot is trying to get to. Following: on the user's
+  // trail, the distance kept behind her (follow_distance) back from her;
+  // searching: the last position seen (the search goal).
+  double goal_x = 0.0;
+  double goal_y = 0.0;
   bool user_in_camera = false;
   bool user_in_laser = false;
   double safety_scale = 1.0;  // 1
   std::string search_phase;
   double target_x = 0.0;  // m, odom: the user's track
   double target_y = 0.0;  // m
+  // m, odom: the point the controller steers at (pure pursuit, lookahead
+  // along the trail; the user while waiting). Set while following and in a
+  // search's drive; zero otherwise.
+  double steer_x = 0.0;
+  double steer_y = 0.0;
 };
 
 // "FOLLOWING" and so on, as in the schema.

@@ -92,7 +92,10 @@ std::optional<ContactEvent> RobotBody::step(double t, double dt, double rolling_
   const double target_linear = fresh ? commanded_linear_ : 0.0;
   const double target_angular = fresh ? commanded_angular_ : 0.0;
   const double previous_linear = linear_;
-  linear_ = approach(linear_, target_linear, spec_.max_linear_accel * dt);
+  const bool slowing = std::abs(target_linear) < std::abs(linear_) || target_linear * linear_ < 0.0;
+  const double linear_rate =
+      slowing ? spec_.max_linear_decel.value_or(spec_.max_linear_accel) : spec_.max_linear_accel;
+  linear_ = approach(linear_, target_linear, linear_rate * dt);
   angular_ = approach(angular_, target_angular, spec_.max_angular_accel * dt);
 
   Pose2D next = pose_;

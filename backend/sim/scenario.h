@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,10 @@ struct RobotSpec {
   double max_linear_speed = 1.2;   // m/s
   double max_angular_speed = 1.5;  // rad/s
   double max_linear_accel = 1.0;   // m/s^2
+  // m/s^2, slowing down; unset: max_linear_accel. The scenario loader sets
+  // 2 for the diff-drive base, which like most wheeled bases brakes harder
+  // than it accelerates (motor braking plus rolling losses).
+  std::optional<double> max_linear_decel;
   double max_angular_accel = 3.0;  // rad/s^2
   double odometry_drift = 0.02;    // 1, std of the relative error of travelled distance
   // Humanoid only: the feet slip, so the footstep odometry is off by a scale

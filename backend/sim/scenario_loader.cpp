@@ -8,6 +8,9 @@
 namespace attendant::sim {
 namespace {
 
+// m/s^2: what the shopping robot's base brakes at unless the scenario says.
+constexpr double kDiffDriveDefaultDecel = 2.0;
+
 Eigen::Vector2d point2(YamlMapReader& reader, const char* key, bool required) {
   const auto v = reader.numbers(key, 2, required);
   return v.size() == 2 ? Eigen::Vector2d(v[0], v[1]) : Eigen::Vector2d::Zero();
@@ -92,8 +95,8 @@ void readMap(YamlMapReader map, Scenario* scenario) {
 
 void readRobot(YamlMapReader r, RobotSpec* robot) {
   r.allowKeys({"type", "pose", "max_linear_speed", "max_angular_speed", "max_linear_accel",
-               "max_angular_accel", "odometry_drift", "walking_slip", "wheelchair_mass",
-               "push_distance"});
+               "max_linear_decel", "max_angular_accel", "odometry_drift", "walking_slip",
+               "wheelchair_mass", "push_distance"});
   const std::string type = r.requiredChoice("type", {"diff_drive", "humanoid_wheelchair"});
   robot->type = type == "diff_drive" ? RobotType::kDiffDrive : RobotType::kHumanoidWheelchair;
   robot->pose = pose(r, "pose", true);
@@ -102,6 +105,12 @@ void readRobot(YamlMapReader r, RobotSpec* robot) {
       r.number("max_angular_speed", robot->max_angular_speed, 0.05, 6, "rad/s");
   robot->max_linear_accel =
       r.number("max_linear_accel", robot->max_linear_accel, 0.05, 10, "m/s^2");
+  if (r.has("max_linear_decel")) {
+    robot->max_linear_decel =
+        r.number("max_linear_decel", robot->max_linear_accel, 0.05, 10, "m/s^2");
+  } else if (robot->type == RobotType::kDiffDrive) {
+    robot->max_linear_decel = kDiffDriveDefaultDecel;
+  }
   robot->max_angular_accel =
       r.number("max_angular_accel", robot->max_angular_accel, 0.05, 20, "rad/s^2");
   robot->odometry_drift = r.number("odometry_drift", robot->odometry_drift, 0, 0.5, "(fraction)");

@@ -110,9 +110,23 @@ following:
       min: 0.8
       max: 4.0
       doc: Distance kept behind the user (thesis 1.8 m, the Kinect's limit).
-    distance_gain:
+    standing_distance:
+      type: double
+      default: 1.6
+      unit: m
+      min: 0.8
+      max: 4.0
+      doc: Distance kept while the user stands; it grows linearly with her speed away from the robot to follow_distance at walking_speed. Waiting a little closer than follow_distance gives the robot, which reacts after the laser tracker's lag and accelerates at about half her rate, room to fall back into when she sets off. Set it to follow_distance for one fixed distance.
+    walking_speed:
       type: double
       default: 1.0
+      unit: m/s
+      min: 0.1
+      max: 3.0
+      doc: User speed from which follow_distance is kept (see standing_distance).
+    distance_gain:
+      type: double
+      default: 1.5
       unit: 1/s
       min: 0.0
       max: 5.0
@@ -147,18 +161,18 @@ following:
       doc: Turn rate limit.
     max_linear_accel:
       type: double
-      default: 0.9
+      default: 1.0
       unit: m/s^2
       min: 0.05
       max: 5.0
       doc: Forward acceleration limit.
     max_linear_decel:
       type: double
-      default: 1.0
+      default: 2.0
       unit: m/s^2
       min: 0.05
       max: 8.0
-      doc: Braking limit (forward speed falling). Must not exceed what the base brakes at, or the stopping-distance cap (min_distance) lets the robot come closer than it can stop; the simulated base brakes at its acceleration limit (1 m/s^2 unless the scenario sets max_linear_accel). The laser safety stop is not bound by it.
+      doc: Braking limit (forward speed falling). Must not exceed what the base brakes at, or the stopping-distance cap (min_distance) lets the robot come closer than it can stop; the simulated diff-drive base brakes at 2 m/s^2 unless the scenario sets max_linear_decel. The laser safety stop is not bound by it.
     min_distance:
       type: double
       default: 1.5
@@ -218,11 +232,11 @@ following:
       doc: Time the robot waits after losing the user before it starts searching.
     goal_tolerance:
       type: double
-      default: 0.6
+      default: 1.0
       unit: m
       min: 0.1
       max: 3.0
-      doc: Distance to the last position seen at which driving there ends.
+      doc: Distance to the last position seen at which driving there ends. Not much less than 1 m, as she is usually near where she was last seen, and the camera at 1.4 m from a person sees no legs (no body-size score) and the face alone rarely passes (follow_corner, seeds 41-48 at 0.6 m - 0.9 m take 12-14 s to reacquire in half the seeds).
     turn_rate:
       type: double
       default: 0.7

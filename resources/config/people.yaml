@@ -114,6 +114,13 @@ people:
       min: 0.01
       max: 1.0
       doc: Standard deviation per axis of a person position from the legs (a lone leg sits up to half a stride from the person's centre).
+    camera_sigma:
+      type: double
+      default: 0.0
+      unit: m
+      min: 0.0
+      max: 2.0
+      doc: "Standard deviation per axis of the hip centre of the skeleton associated with a track, used as a position measurement of that track (a person in front of a wall has broken leg clusters, and without the camera the track can slide onto the wall); 0 uses the camera only to keep tracks alive. Off by default: at 0.15 follow_lobby is in band 0.97-0.98 of the time (seeds 11-16, against 0.85-0.98 without) and shopping_trip 0.97, but in follow_corner the longer-lived track leads the search deeper into the room, where the camera, 1.4 m from the user, sees no legs and the face alone does not pass, and seed 41 is not reacquired."
     initial_velocity_sigma:
       type: double
       default: 1.0

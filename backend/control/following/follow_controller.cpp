@@ -37,6 +37,8 @@ bool anyWithin(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d
 FollowControllerOptions FollowControllerOptions::fromConfig(const Config& config) {
   FollowControllerOptions o;
   o.follow_distance = config.getDouble("following.controller.follow_distance");
+  o.standing_distance = config.getDouble("following.controller.standing_distance");
+  o.walking_speed = config.getDouble("following.controller.walking_speed");
   o.distance_gain = config.getDouble("following.controller.distance_gain");
   o.speed_feedforward = config.getDouble("following.controller.speed_feedforward");
   o.heading_gain = config.getDouble("following.controller.heading_gain");
@@ -188,6 +190,7 @@ FollowOutput FollowController::track(const Pose2D& robot, double keep_distance, 
   FollowOutput out;
   if (trail_.empty()) {
     out.command = stop(dt);
+    out.goal = robot.position();
     return out;
   }
   const Eigen::Vector2d here = robot.position();
@@ -221,6 +224,7 @@ FollowOutput FollowController::track(const Pose2D& robot, double keep_distance, 
   // direction to drive in.
   const double direct = (trail_.back() - here).norm();
   out.direct_distance = direct;
+  out.goal = behindTrailEnd(here, keep_distance);
   // Closer than the distance to keep: stop, but keep facing the user so the
   // camera keeps them in view.
   const bool waiting = direct <= keep_distance;
@@ -248,6 +252,26 @@ FollowOutput FollowController::track(const Pose2D& robot, double keep_distance, 
   // The safety stop is not subject to the acceleration limit.
   if (out.safety_scale == 0.0) last_.linear = out.command.linear = 0.0;
   return out;
+}
+
+double FollowController::keepDistance(double user_speed) const {
+  const double share = std::clamp(user_speed / options_.walking_speed, 0.0, 1.0);
+  return options_.standing_distance +
+         share * (options_.follow_distance - options_.standing_distance);
+}
+
+Eigen::Vector2d FollowController::behindTrailEnd(const Eigen::Vector2d& here,
+                                                 double distance) const {
+  double left = std::max(0.0, distance);
+  // From the end back along the trail, then the last leg from its front to the robot.
+  for (std::size_t k = trail_.size(); k-- > 0;) {
+    const Eigen::Vector2d& to = trail_[k];
+    const Eigen::Vector2d& from = k > 0 ? trail_[k - 1] : here;
+    const double length = (to - from).norm();
+    if (length >= left) return length > 0.0 ? to + (from - to) * (left / length) : to;
+    left -= length;
+  }
+  return here;
 }
 
 double FollowController::stoppingSpeedCap(double margin, double user_speed) const {

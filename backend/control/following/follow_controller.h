@@ -33,14 +33,18 @@
 namespace attendant::control {
 
 struct FollowControllerOptions {
-  double follow_distance = 1.8;      // m
+  double follow_distance = 1.8;  // m, kept while the user walks at walking_speed or faster
+  // m, kept while the user stands; between the two it grows linearly with
+  // her speed away from the robot (see keepDistance).
+  double standing_distance = 1.8;
+  double walking_speed = 1.0;        // m/s
   double distance_gain = 1.0;        // 1/s
   double speed_feedforward = 1.0;    // 1
   double heading_gain = 2.0;         // 1/s
   double max_linear = 1.1;           // m/s
   double max_angular = 1.4;          // rad/s
   double max_linear_accel = 0.9;     // m/s^2
-  double max_linear_decel = 1.0;     // m/s^2, braking (the safety stop is not bound by it)
+  double max_linear_decel = 2.0;     // m/s^2, braking (the safety stop is not bound by it)
   double min_distance = 1.5;         // m, the stopping-distance cap keeps the robot this far
   double user_decel = 1.5;           // m/s^2, how hard the user may brake (stopping-distance cap)
   double reaction_time = 0.3;        // s, from the user braking to the robot braking
@@ -64,7 +68,15 @@ struct FollowOutput {
   double path_distance = 0.0;    // m, robot to the user (or goal) along the trail
   double direct_distance = 0.0;  // m, robot to the user (or goal) in a straight line
   double heading_error = 0.0;    // rad, bearing of the steering point, base frame
-  Eigen::Vector2d steer_point = Eigen::Vector2d::Zero();  // odom
+  // odom: the pure-pursuit point steered at (lookahead along the trail, the
+  // user herself while waiting).
+  Eigen::Vector2d steer_point = Eigen::Vector2d::Zero();
+  // odom: where the robot is trying to get to, keep_distance behind the
+  // trail's end measured along the trail (the robot itself when the trail
+  // from it is shorter): following, the place behind the user; driving to a
+  // goal (keep_distance 0), the goal. Only reported: the command does not
+  // use it.
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double safety_scale = 1.0;
   double speed_cap = std::numeric_limits<double>::infinity();  // m/s, stopping-distance cap
 };
@@ -111,6 +123,13 @@ class FollowController {
       const std::vector<Eigen::Vector2d>& obstacles, double lookahead, double span,
       double clearance, double beyond);
 
+  // The distance to keep behind a user walking away at `user_speed` (m/s):
+  // standing_distance when she stands, follow_distance from walking_speed
+  // on. Waiting closer than follow_distance gives the slower robot (it
+  // reacts after the tracker's lag and accelerates at about half her rate)
+  // the room to fall back into when she sets off, instead of ending up
+  // farther back than the band.
+  double keepDistance(double user_speed) const;
   // Follows the trail to its end. `keep_distance` = follow_distance when
   // following the user, ~0 when driving to a goal. `user_speed` along the
   // path (m/s). `scan` for the safety check (may be null).
@@ -137,6 +156,9 @@ class FollowController {
   double stoppingSpeedCap(double margin, double user_speed) const;
   // Keeps a trail point the robot has driven past (for trailHeading).
   void pass(const Eigen::Vector2d& point);
+  // The point `distance` (m) back from the trail's end along the trail and
+  // on to `here` (the robot); `here` when the whole way is shorter.
+  Eigen::Vector2d behindTrailEnd(const Eigen::Vector2d& here, double distance) const;
 
   FollowControllerOptions options_;
   std::deque<Eigen::Vector2d> trail_;

@@ -207,12 +207,14 @@ void FollowingStage::update(Stamp now) {
   VelocityCommand command;
   switch (machine_.state()) {
     case FollowStateKind::kFollowing: {
-      const FollowOutput out = controller_.track(robot_, options_.controller.follow_distance,
+      const FollowOutput out = controller_.track(robot_, controller_.keepDistance(user_speed),
                                                  user_speed, latest_scan_.get(), dt);
       command = out.command;
       state.heading_error = out.heading_error;
-      state.goal_x = out.steer_point.x();
-      state.goal_y = out.steer_point.y();
+      state.goal_x = out.goal.x();
+      state.goal_y = out.goal.y();
+      state.steer_x = out.steer_point.x();
+      state.steer_y = out.steer_point.y();
       state.safety_scale = out.safety_scale;
       break;
     }
@@ -224,8 +226,10 @@ void FollowingStage::update(Stamp now) {
         drive_blocked_ = out.safety_scale < kBlockedSafetyScale;
         command = out.command;
         state.heading_error = out.heading_error;
-        state.goal_x = out.steer_point.x();
-        state.goal_y = out.steer_point.y();
+        state.goal_x = out.goal.x();  // the trail's end: the last position seen
+        state.goal_y = out.goal.y();
+        state.steer_x = out.steer_point.x();
+        state.steer_y = out.steer_point.y();
         state.safety_scale = out.safety_scale;
       } else if (machine_.searchPhase() == SearchPhase::kTurn) {
         command = controller_.turn(turn_direction_ * options_.search_turn_rate, dt);
@@ -237,6 +241,12 @@ void FollowingStage::update(Stamp now) {
     default:
       command = controller_.stop(dt);
       break;
+  }
+  // Turning and waiting in a search: the goal is still where the drive went.
+  if (machine_.state() == FollowStateKind::kSearching &&
+      machine_.searchPhase() != SearchPhase::kDrive && last_seen_) {
+    state.goal_x = last_seen_->x();
+    state.goal_y = last_seen_->y();
   }
   if (user != nullptr) {
     state.distance = (Eigen::Vector2d(user->x, user->y) - robot_.position()).norm();

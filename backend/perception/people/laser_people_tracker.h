@@ -71,6 +71,10 @@ class LaserPeopleTracker {
   void supportByCamera(std::uint32_t track_id, Stamp stamp) {
     tracker_.supportByCamera(track_id, stamp);
   }
+  // See PeopleTracker::correctByCamera.
+  void correctByCamera(std::uint32_t track_id, Stamp stamp, const Eigen::Vector2d& position) {
+    tracker_.correctByCamera(track_id, stamp, position);
+  }
   void reset() { tracker_.reset(); }
 
  private:

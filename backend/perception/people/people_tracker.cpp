@@ -29,6 +29,7 @@ PeopleTrackerOptions PeopleTrackerOptions::fromConfig(const Config& config) {
   o.confirmed_max_coast = config.getDouble("people.tracker.confirmed_max_coast");
   o.birth_min_separation = config.getDouble("people.tracker.birth_min_separation");
   o.weak_max_duration = config.getDouble("people.tracker.weak_max_duration");
+  o.camera_sigma = config.getDouble("people.tracker.camera_sigma");
   return o;
 }
 
@@ -179,6 +180,17 @@ bool PeopleTracker::update(Stamp stamp, const std::vector<Eigen::Vector2d>& dete
 void PeopleTracker::supportByCamera(std::uint32_t id, Stamp stamp) {
   for (PersonTrack& t : tracks_) {
     if (t.id == id && t.last_strong < stamp) t.last_strong = stamp;
+  }
+}
+
+void PeopleTracker::correctByCamera(std::uint32_t id, Stamp stamp,
+                                    const Eigen::Vector2d& position) {
+  supportByCamera(id, stamp);
+  if (options_.camera_sigma <= 0.0) return;
+  const Eigen::Matrix2d r =
+      Eigen::Matrix2d::Identity() * (options_.camera_sigma * options_.camera_sigma);
+  for (PersonTrack& t : tracks_) {
+    if (t.id == id) t.filter.update(position, r);
   }
 }
 

@@ -56,6 +56,10 @@ struct PeopleTrackerOptions {
   double confirmed_max_coast = 2.0;     // s without detection before a confirmed track dies
   double birth_min_separation = 0.4;    // m, no new track this close to an updated one
   double weak_max_duration = 4.0;       // s a confirmed track may live on weak detections alone
+  // m per axis: the skeleton's hip centre as a position measurement of the
+  // track it is associated with (correctByCamera); 0 uses the camera only
+  // to keep tracks alive (the default; see people.yaml for why).
+  double camera_sigma = 0.0;
 
   // Keys under people.tracker.
   static PeopleTrackerOptions fromConfig(const Config& config);
@@ -106,6 +110,15 @@ class PeopleTracker {
   // together (weak legs only) keeps their track while in view, and a track
   // that slid onto clutter (a door jamb, no skeleton there) does not.
   void supportByCamera(std::uint32_t id, Stamp stamp);
+  // supportByCamera, and the hip centre `position` (m, fixed frame) as a
+  // measurement of track `id` with camera_sigma. A person standing in
+  // front of a wall has weak, broken leg clusters, and the wall seen
+  // between and beside the legs makes leg-like ones: without the camera's
+  // fix the track slides from the person onto the wall behind her. The
+  // skeleton frame lies within one laser period of the track's state, so
+  // it is applied without prediction (at 1.5 m/s that is under 4 cm, well
+  // inside camera_sigma).
+  void correctByCamera(std::uint32_t id, Stamp stamp, const Eigen::Vector2d& position);
   const PeopleTrackerOptions& options() const { return options_; }
   void reset();
 

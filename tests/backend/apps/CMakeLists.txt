@@ -2,6 +2,7 @@ attendant_test(test_apps
   SOURCES
     backend_cli_test.cpp
     escort_stop_metrics_test.cpp
+    tracking_summary_test.cpp
   DEPENDS attendant_apps_common nlohmann_json::nlohmann_json
   LABELS backend)
 target_compile_definitions(test_apps PRIVATE

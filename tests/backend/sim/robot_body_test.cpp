@@ -37,6 +37,28 @@ TEST(RobotBodyTest, BrakesWhenCommandsStop) {
   EXPECT_GT(body.pose().x, 0.3);
 }
 
+TEST(RobotBodyTest, BrakesAtItsDecelerationLimitAndSpeedsUpAtItsAcceleration) {
+  Scenario scenario;
+  scenario.robot.max_linear_speed = 1.5;
+  scenario.robot.max_linear_accel = 1.0;
+  scenario.robot.max_linear_decel = 2.0;
+  const World world(scenario);
+  RobotBody body(scenario.robot, world);
+  double t = 0;
+  for (int i = 0; i < 100; ++i) {
+    t += 0.01;
+    body.command(1.5, 0.0, t);
+    body.step(t, 0.01, 0.015, 0.0);
+  }
+  EXPECT_NEAR(body.linearVelocity(), 1.0, 1e-9);  // 1 m/s^2 for 1 s
+  for (int i = 0; i < 25; ++i) {
+    t += 0.01;
+    body.command(0.0, 0.0, t);
+    body.step(t, 0.01, 0.015, 0.0);
+  }
+  EXPECT_NEAR(body.linearVelocity(), 0.5, 1e-9);  // 2 m/s^2 for 0.25 s
+}
+
 TEST(RobotBodyTest, WheelchairStopsDeadOnAnObstacleWithAForceSpike) {
   Scenario scenario;
   scenario.robot.type = RobotType::kHumanoidWheelchair;

@@ -87,13 +87,15 @@ void PeopleTrackingStage::associate(const msg::Skeletons& skeletons) {
       track_body_[track_id] = bodies[i];
       matched[i] = true;
       // Applied after the assignment, which reads the tracks it matched.
-      supported_.push_back(track_id);
+      supported_.emplace_back(track_id, hips[i]);
     }
   }
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!matched[i]) camera_only_[bodies[i]] = hips[i];
   }
-  for (std::uint32_t id : supported_) tracker_->supportByCamera(id, skeletons.header.stamp);
+  for (const auto& [id, hip] : supported_) {
+    tracker_->correctByCamera(id, skeletons.header.stamp, hip);
+  }
 }
 
 void PeopleTrackingStage::publish(Stamp stamp) {

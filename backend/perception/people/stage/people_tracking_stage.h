@@ -53,8 +53,9 @@ class PeopleTrackingStage final : public Stage {
   OdometryHistory odometry_history_;
   std::map<std::uint32_t, std::uint32_t> track_body_;     // track id -> body id seen with it
   std::map<std::uint32_t, Eigen::Vector2d> camera_only_;  // body id -> odom position, no track
-  std::vector<std::uint32_t> supported_;                  // tracks a skeleton was associated with
-  Stamp camera_only_stamp_;                               // the skeleton frame camera_only_ is from
+  // Tracks a skeleton was associated with, and its hip centre (odom).
+  std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> supported_;
+  Stamp camera_only_stamp_;  // the skeleton frame camera_only_ is from
   std::uint32_t user_track_ = 0;
   HungarianSolver solver_;
 };

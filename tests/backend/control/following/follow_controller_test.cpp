@@ -30,6 +30,19 @@ TEST(FollowController, StopsAndWaitsWhenCloserThanTheFollowDistance) {
   EXPECT_DOUBLE_EQ(out.command.linear, 0.0);
 }
 
+TEST(FollowController, KeepsTheStandingDistanceUntilTheUserWalks) {
+  FollowControllerOptions options;
+  options.follow_distance = 1.8;
+  options.standing_distance = 1.6;
+  options.walking_speed = 1.0;
+  FollowController controller(options);
+  EXPECT_DOUBLE_EQ(controller.keepDistance(0.0), 1.6);
+  EXPECT_DOUBLE_EQ(controller.keepDistance(-0.7), 1.6);  // coming towards the robot
+  EXPECT_NEAR(controller.keepDistance(0.5), 1.7, 1e-12);
+  EXPECT_DOUBLE_EQ(controller.keepDistance(1.0), 1.8);
+  EXPECT_DOUBLE_EQ(controller.keepDistance(1.6), 1.8);
+}
+
 TEST(FollowController, SpeedGrowsWithDistanceAndUserSpeedWithinLimits) {
   FollowControllerOptions options;
   options.max_linear_accel = 100.0;  // no ramp: look at the wanted speed
@@ -149,6 +162,50 @@ TEST(FollowController, FollowsTheTrailRoundACorner) {
   const FollowOutput out = controller.track({}, 1.8, 0.0, nullptr, 0.05);
   EXPECT_NEAR(out.heading_error, 0.0, 0.05);
   EXPECT_NEAR(out.path_distance, 5.0, 0.11);
+}
+
+// The goal reported is follow_distance behind the user measured along her
+// trail: round the corner it lies on the trail's second leg, not on the
+// straight line from the user to the robot; the command still steers at the
+// lookahead point.
+TEST(FollowController, GoalLiesTheFollowDistanceBehindTheUserAlongTheTrail) {
+  const double keep = FollowControllerOptions{}.follow_distance;
+  FollowController controller;
+  // 3 m along x, then 2 m to the left; the robot at the origin facing x.
+  // (Steps of 0.25 m: exact in binary, so no point merges with the last.)
+  for (int i = 0; i <= 12; ++i) controller.addUserPosition({0.25 * i, 0.0});
+  for (int i = 1; i <= 8; ++i) controller.addUserPosition({3.0, 0.25 * i});
+  const FollowOutput out = controller.track({}, keep, 0.0, nullptr, 0.05);
+  EXPECT_NEAR(out.goal.x(), 3.0, 1e-9);
+  EXPECT_NEAR(out.goal.y(), 2.0 - keep, 1e-9);
+  EXPECT_NEAR(out.steer_point.y(), 0.0, 1e-9) << "steers along the first leg";
+  EXPECT_FALSE(out.goal.isApprox(out.steer_point));
+
+  // Past the corner: the goal is on the first leg, `keep` back in all.
+  FollowController turned;
+  for (int i = 0; i <= 12; ++i) turned.addUserPosition({0.25 * i, 0.0});
+  for (int i = 1; i <= 2; ++i) turned.addUserPosition({3.0, 0.25 * i});
+  const Eigen::Vector2d goal = turned.track({}, keep, 0.0, nullptr, 0.05).goal;
+  EXPECT_NEAR(goal.x(), 3.0 - (keep - 0.5), 1e-9);
+  EXPECT_NEAR(goal.y(), 0.0, 1e-9);
+
+  // Straight ahead, the user walking: keep behind her, whatever the speed.
+  FollowController straight;
+  for (int i = 0; i <= 16; ++i) straight.addUserPosition({0.25 * i, 0.0});
+  const FollowOutput walking = straight.track({}, keep, 1.0, nullptr, 0.05);
+  EXPECT_NEAR((walking.goal - Eigen::Vector2d(4.0, 0.0)).norm(), keep, 1e-9);
+  EXPECT_NEAR(walking.goal.x(), 4.0 - keep, 1e-9);
+
+  // Closer than that along the trail: the robot is where it should be.
+  FollowController near;
+  near.addUserPosition({1.2, 0.0});
+  const Pose2D robot{0.1, 0.2, 0.0};
+  EXPECT_TRUE(near.track(robot, keep, 0.0, nullptr, 0.05).goal.isApprox(robot.position()));
+  // Driving to a goal (keep distance 0): the trail's end itself.
+  FollowController search;
+  for (int i = 0; i <= 12; ++i) search.addUserPosition({0.25 * i, 0.0});
+  search.addUserPosition({3.0, 0.5});
+  EXPECT_TRUE(search.track({}, 0.0, 0.0, nullptr, 0.05).goal.isApprox(Eigen::Vector2d(3.0, 0.5)));
 }
 
 TEST(FollowController, KeepsTheStraightLineDistanceWhenTheUserTurned) {

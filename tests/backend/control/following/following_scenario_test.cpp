@@ -27,7 +27,9 @@ TEST(FollowingScenario, LobbyFollowsTheUserAtTheFollowDistance) {
   EXPECT_GT(m.following_frac, 0.85);
   EXPECT_NEAR(m.user_distance_mean, 1.8, 0.3);
   EXPECT_GT(m.user_distance_min, 0.8);
-  EXPECT_GT(m.time_in_band_frac, 0.7);
+  // Issue 6: at least 90 % of the time in the 1.5-2.1 m band (0.93 here;
+  // seeds 11-16 give 0.85-0.98).
+  EXPECT_GT(m.time_in_band_frac, 0.9);
   EXPECT_EQ(m.wrong_person_events, 0);
   if (HasFailure()) printEvents(m);
 }
@@ -87,7 +89,7 @@ TEST_P(FollowingCorner, SearchesAndReacquires) {
   EXPECT_GT(static_cast<double>(m.after_reacquire_on_user) / m.after_reacquire_samples, 0.9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, FollowingCorner, ::testing::Values(41, 42, 43, 44, 45));
+INSTANTIATE_TEST_SUITE_P(Seeds, FollowingCorner, ::testing::Values(41, 42, 43, 44, 45, 46));
 
 }  // namespace
 }  // namespace attendant::testing

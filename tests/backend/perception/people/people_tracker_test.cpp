@@ -36,6 +36,32 @@ TEST(PeopleTracker, TrackIsConfirmedAfterMHits) {
   }
 }
 
+TEST(PeopleTracker, TheCameraPullsATrackToTheSkeletonOnlyWhenItsSigmaIsSet) {
+  for (const double sigma : {0.0, 0.15}) {
+    PeopleTrackerOptions options;
+    options.camera_sigma = sigma;
+    PeopleTracker tracker(options);
+    for (int k = 0; k < 5; ++k) ASSERT_TRUE(tracker.update(at(k), {Eigen::Vector2d(2.0, 0.5)}));
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    const std::uint32_t id = tracker.tracks()[0].id;
+    // The legs drifted onto the wall behind her; the skeleton says 0.4 m nearer.
+    for (int k = 5; k < 10; ++k) {
+      ASSERT_TRUE(tracker.update(at(k), {Eigen::Vector2d(2.0, 0.5)}));
+      tracker.correctByCamera(id, at(k), Eigen::Vector2d(1.6, 0.5));
+    }
+    const PersonTrack* track = find(tracker, id);
+    ASSERT_NE(track, nullptr);
+    if (sigma == 0.0) {
+      EXPECT_NEAR(track->position().x(), 2.0, 1e-6);
+    } else {
+      // Camera (0.15 m) and legs (0.2 m) weighted by their variances.
+      EXPECT_LT(track->position().x(), 1.85);
+      EXPECT_GT(track->position().x(), 1.6);
+    }
+    EXPECT_EQ(track->last_strong, at(9));
+  }
+}
+
 TEST(PeopleTracker, TentativeTrackDiesQuicklyConfirmedOneCoasts) {
   PeopleTrackerOptions options;
   options.tentative_max_coast = 0.25;
