@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QStatusBar>
+#include <memory>
 
 #include "backend/runtime/backend.h"
 #include "gui/console_controller.h"
@@ -45,6 +46,11 @@ SimulationController::SimulationController(Backend& backend, ConsoleController& 
   connect(controls, &widgets::SimulationControls::stepRequested, this, [this] { step(); });
 }
 
+SimulationController::~SimulationController() {
+  closing_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
 void SimulationController::setScenarioDirectory(const QString& directory) {
   widgets::SimulationControls* controls = window_.simulationControls();
   controls->setScenarioDirectory(directory);
@@ -80,34 +86,74 @@ Status SimulationController::restart(const widgets::RestartRequest& request) {
     report(refused, QString());
     return refused;
   }
-  const bool was_running = backend_.running();
+  if (restarting()) {
+    const Status refused = failedPrecondition("a restart is under way");
+    report(refused, QString());
+    return refused;
+  }
+  was_running_ = backend_.running();
   backend_.stop();
   controller_.discardPending();
   window_.statusBar()->showMessage(tr("restarting %1\u2026").arg(request.scenario_path));
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);  // shows the message
-  // Training a following scenario's user model takes a second or two; the
-  // backend is stopped meanwhile, so nothing falls behind.
-  const Status status = backend_.restart(request.scenario_path.toStdString(), request.seed);
-  QApplication::restoreOverrideCursor();
+  setRestarting(true);
+  const std::string path = request.scenario_path.toStdString();
+  const std::optional<std::uint64_t> seed = request.seed;
+  const QString scenario_path = request.scenario_path;
+  worker_ = std::thread([this, path, seed, scenario_path] {
+    auto plan = std::make_shared<Result<Backend::RestartPlan>>(backend_.prepareRestart(path, seed));
+    QMetaObject::invokeMethod(
+        this,
+        [this, plan, scenario_path] {
+          if (!closing_) finishRestart(std::move(*plan), scenario_path);
+        },
+        Qt::QueuedConnection);
+  });
+  return Status::ok();
+}
+
+void SimulationController::finishRestart(Result<Backend::RestartPlan> plan,
+                                         const QString& scenario_path) {
+  worker_.join();
+  setRestarting(false);
+  Status status = plan.isOk() ? backend_.commitRestart(std::move(plan).value()) : plan.status();
   if (!status.isOk()) {
     // The old run is untouched: it goes on as it was.
-    if (was_running) backend_.start(controller_.realtimeRate());
+    if (was_running_) backend_.start(controller_.realtimeRate());
+    last_restart_ = status;
     report(
         Status(status.code(), "Cannot restart: " + status.message() + " (the current run goes on)"),
         QString());
-    return status;
+    emit restartFinished(false);
+    return;
   }
   controller_.backendRestarted(sourceTitle(backend_));
   widgets::SimulationControls* controls = window_.simulationControls();
   controls->setCurrentScenario(qs(backend_.scenarioPath()));
   controls->setSeedInForce(backend_.seed());
-  if (was_running) backend_.start(controller_.realtimeRate());
+  if (was_running_) backend_.start(controller_.realtimeRate());
+  last_restart_ = Status::ok();
   report(Status::ok(), tr("restarted %1 with seed %2%3")
-                           .arg(QFileInfo(request.scenario_path).completeBaseName())
+                           .arg(QFileInfo(scenario_path).completeBaseName())
                            .arg(backend_.seed())
                            .arg(controller_.paused() ? tr(" (paused at t = 0)") : QString()));
-  return Status::ok();
+  emit restartFinished(true);
+}
+
+void SimulationController::setRestarting(bool restarting) {
+  // The old run must not step or run while the new one is built: its
+  // stages are on the bus already.
+  const QString reason = restarting ? tr("restarting: the new run is being built") : QString();
+  window_.simulationControls()->setAvailable(!restarting && mode_ == Mode::kSimulator, reason);
+  window_.stepAction()->setEnabled(!restarting && mode_ == Mode::kSimulator);
+  window_.restartAction()->setEnabled(!restarting && mode_ == Mode::kSimulator);
+  if (restarting) {
+    pause_was_enabled_ = window_.pauseAction()->isEnabled();
+    window_.pauseAction()->setEnabled(false);
+    QApplication::setOverrideCursor(Qt::BusyCursor);
+  } else {
+    window_.pauseAction()->setEnabled(pause_was_enabled_);
+    QApplication::restoreOverrideCursor();
+  }
 }
 
 Status SimulationController::step() {

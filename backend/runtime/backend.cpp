@@ -166,7 +166,19 @@ Status Backend::restartRefusal() const {
   return Status::ok();
 }
 
-Status Backend::restart(const std::string& scenario_path, std::optional<std::uint64_t> seed) {
+struct Backend::RestartPlan::Impl {
+  Run run;
+  std::uint64_t seed = 0;
+  std::string scenario_path;
+};
+
+Backend::RestartPlan::RestartPlan() = default;
+Backend::RestartPlan::RestartPlan(RestartPlan&&) noexcept = default;
+Backend::RestartPlan& Backend::RestartPlan::operator=(RestartPlan&&) noexcept = default;
+Backend::RestartPlan::~RestartPlan() = default;
+
+Result<Backend::RestartPlan> Backend::prepareRestart(const std::string& scenario_path,
+                                                     std::optional<std::uint64_t> seed) {
   if (Status refused = restartRefusal(); !refused.isOk()) return refused;
   const std::string path = scenario_path.empty() ? scenario_path_ : scenario_path;
   const Config config = this->config();
@@ -177,17 +189,35 @@ Status Backend::restart(const std::string& scenario_path, std::optional<std::uin
   // the new run publishes meanwhile reaches them too, and goes with them.
   auto run = buildRun(std::move(simulator.value()), config, used_seed, {});
   if (!run.isOk()) return run.status();
+  RestartPlan plan;
+  plan.impl_ = std::make_unique<RestartPlan::Impl>();
+  plan.impl_->run = std::move(run.value());
+  plan.impl_->seed = used_seed;
+  plan.impl_->scenario_path = path;
+  return plan;
+}
+
+Status Backend::commitRestart(RestartPlan plan) {
+  if (plan.impl_ == nullptr) return invalidArgument("an empty restart plan");
+  if (running()) return failedPrecondition("stop the simulation before restarting it");
+  Run& run = plan.impl_->run;
   // The pipeline refers to its source and queue: it goes first.
   pipeline_.reset();
   source_.reset();
-  commands_ = std::move(run.value().commands);
-  source_ = std::move(run.value().source);
-  pipeline_ = std::move(run.value().pipeline);
-  seed_ = used_seed;
-  scenario_path_ = path;
+  commands_ = std::move(run.commands);
+  source_ = std::move(run.source);
+  pipeline_ = std::move(run.pipeline);
+  seed_ = plan.impl_->seed;
+  scenario_path_ = plan.impl_->scenario_path;
   // /diagnostics reports the new run's drops, not the sum over runs.
   bus_->resetDrops();
   return Status::ok();
+}
+
+Status Backend::restart(const std::string& scenario_path, std::optional<std::uint64_t> seed) {
+  auto plan = prepareRestart(scenario_path, seed);
+  if (!plan.isOk()) return plan.status();
+  return commitRestart(std::move(plan).value());
 }
 
 Backend::~Backend() {

@@ -87,6 +87,33 @@ class Backend {
   // invalidates clock() (take the new one afterwards).
   Status restart(const std::string& scenario_path, std::optional<std::uint64_t> seed);
 
+  // restart() in two halves, so that a console can build the new run (a
+  // following scenario trains its user model for a second or more) on
+  // another thread: prepareRestart loads the scenario and builds and
+  // connects the new run, without touching the run in force; the plan's
+  // stages are subscribed to the bus already, so the old run must not step
+  // meanwhile. commitRestart puts a plan in force (quick). prepareRestart
+  // may run on another thread while this one keeps calling the read-only
+  // functions, stop() and running(), but never concurrently with start(),
+  // step(), restart(), commitRestart() or another prepareRestart(). A plan
+  // dropped without commit unsubscribes its stages.
+  class RestartPlan {
+   public:
+    RestartPlan();
+    RestartPlan(RestartPlan&&) noexcept;
+    RestartPlan& operator=(RestartPlan&&) noexcept;
+    ~RestartPlan();
+
+   private:
+    friend class Backend;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+  };
+  Result<RestartPlan> prepareRestart(const std::string& scenario_path,
+                                     std::optional<std::uint64_t> seed);
+  // Refused (the plan dropped) if the backend runs in real time.
+  Status commitRestart(RestartPlan plan);
+
   template <typename T>
   Subscription subscribe(Topic<T> topic, typename CallbackFor<T>::type callback) {
     return bus_->subscribe(topic, std::move(callback));

@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <fstream>
 #include <memory>
 
@@ -75,6 +76,18 @@ class SimulationControllerTest : public ::testing::Test {
     EXPECT_TRUE(window_->grab().save(QString(ATTENDANT_SCREENSHOT_DIR) + "/" + name + ".png"));
   }
   widgets::SimulationControls* controls() { return window_->simulationControls(); }
+  // The new run is built on a worker thread: wait until it is in force.
+  void waitForRestart() {
+    for (int i = 0; i < 6000 && simulation_->restarting(); ++i) QTest::qWait(10);
+    ASSERT_FALSE(simulation_->restarting()) << "the restart did not finish within 60 s";
+    QApplication::processEvents();
+  }
+  Status restartAndWait(const widgets::RestartRequest& request) {
+    const Status started = simulation_->restart(request);
+    if (!started.isOk()) return started;
+    waitForRestart();
+    return simulation_->lastRestart();
+  }
 
   std::unique_ptr<Backend> backend_;
   std::unique_ptr<MainWindow> window_;
@@ -91,6 +104,7 @@ TEST_F(SimulationControllerTest, RestartRunsTheScenarioAgainWithTheTypedSeed) {
 
   controls()->seedEdit()->setText("99");
   QTest::mouseClick(controls()->restartButton(), Qt::LeftButton);
+  waitForRestart();
   EXPECT_EQ(backend_->now().ns(), 0);
   EXPECT_EQ(backend_->seed(), 99u);
   EXPECT_FALSE(controls()->messageIsError()) << controls()->messageText().toStdString();
@@ -112,7 +126,7 @@ TEST_F(SimulationControllerTest, AScenarioThatFailsToLoadIsReportedAndTheRunGoes
   QTest::mouseClick(controls()->browseButton(), Qt::LeftButton);
   ASSERT_EQ(controls()->selectedScenario(), broken);
   window_->restartAction()->trigger();  // F5
-
+  waitForRestart();
   EXPECT_TRUE(controls()->messageIsError());
   const std::string message = controls()->messageText().toStdString();
   EXPECT_NE(message.find("broken.yaml"), std::string::npos) << message;
@@ -130,13 +144,42 @@ TEST_F(SimulationControllerTest, RestartOnTheOtherBehaviourShowsItsViews) {
   runFor(0.3);
   EXPECT_TRUE(window_->findChild<QDockWidget*>("attitudeDock")->isVisible());
   controls()->setCurrentScenario(scenarioPath("follow_short.yaml"));
-  ASSERT_TRUE(simulation_->restart({controls()->selectedScenario(), std::nullopt}).isOk());
+  ASSERT_TRUE(restartAndWait({controls()->selectedScenario(), std::nullopt}).isOk());
   EXPECT_EQ(window_->behaviorView()->behavior(), "following");
   EXPECT_TRUE(window_->findChild<QDockWidget*>("attitudeDock")->isHidden());
   EXPECT_TRUE(window_->findChild<QDockWidget*>("recognitionDock")->isVisible());
   EXPECT_TRUE(window_->windowTitle().contains("follow_short.yaml"));
   runFor(0.5);
   EXPECT_FALSE(window_->behaviorView()->currentState().isEmpty());
+}
+
+// A following scenario trains its user model for a second or more: the
+// console goes on painting and answering meanwhile, with the controls that
+// would run the old run disabled.
+TEST_F(SimulationControllerTest, RestartBuildsTheNewRunWithoutBlockingTheConsole) {
+  open("wheelchair_gestures.yaml");
+  runFor(0.3);
+  int ticks = 0;
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, [&ticks] { ++ticks; });
+  ticker.start(10);
+  int ticks_when_done = -1;
+  QObject::connect(simulation_.get(), &SimulationController::restartFinished,
+                   [&](bool) { ticks_when_done = ticks; });
+  ASSERT_TRUE(simulation_->restart({scenarioPath("follow_short.yaml"), std::nullopt}).isOk());
+  EXPECT_TRUE(simulation_->restarting());
+  EXPECT_FALSE(controls()->restartButton()->isEnabled());
+  EXPECT_FALSE(window_->stepAction()->isEnabled());
+  EXPECT_EQ(simulation_->restart({scenarioPath("follow_short.yaml"), 1}).code(),
+            StatusCode::kFailedPrecondition)
+      << "one restart at a time";
+  waitForRestart();
+  EXPECT_TRUE(simulation_->lastRestart().isOk()) << simulation_->lastRestart().message();
+  EXPECT_GT(ticks_when_done, 5) << "the event loop ran while the new run was built";
+  EXPECT_EQ(window_->behaviorView()->behavior(), "following");
+  EXPECT_TRUE(controls()->restartButton()->isEnabled());
+  EXPECT_TRUE(window_->stepAction()->isEnabled());
+  EXPECT_EQ(backend_->now().ns(), 0);
 }
 
 TEST_F(SimulationControllerTest, StepAdvancesOneTick) {
@@ -156,7 +199,7 @@ TEST_F(SimulationControllerTest, InRealTimeARestartKeepsRunningOrStaysPaused) {
   controller_->setRealtimeRate(2.0);
   backend_->start(2.0);
   QTest::qWait(300);
-  ASSERT_TRUE(simulation_->restart({scenarioPath("wheelchair_gestures.yaml"), 4}).isOk());
+  ASSERT_TRUE(restartAndWait({scenarioPath("wheelchair_gestures.yaml"), 4}).isOk());
   EXPECT_TRUE(backend_->running());
   QTest::qWait(200);
   controller_->refresh();
@@ -165,7 +208,7 @@ TEST_F(SimulationControllerTest, InRealTimeARestartKeepsRunningOrStaysPaused) {
   window_->pauseAction()->setChecked(true);
   EXPECT_FALSE(backend_->running());
   EXPECT_EQ(controls()->pauseButton()->text(), "Resume");
-  ASSERT_TRUE(simulation_->restart({scenarioPath("wheelchair_gestures.yaml"), 4}).isOk());
+  ASSERT_TRUE(restartAndWait({scenarioPath("wheelchair_gestures.yaml"), 4}).isOk());
   EXPECT_FALSE(backend_->running()) << "a paused simulation stays paused";
   EXPECT_TRUE(controls()->messageText().contains("paused at t = 0"));
   ASSERT_TRUE(controls()->stepButton()->isEnabled());
@@ -189,7 +232,7 @@ TEST_F(SimulationControllerTest, RestartIsRefusedWhileRecording) {
   EXPECT_TRUE(controls()->messageText().contains("recording"));
   EXPECT_NEAR(backend_->now().toSeconds(), 0.2, 1e-9);
   ASSERT_TRUE(recorder.stop().isOk());
-  EXPECT_TRUE(simulation_->restart({scenarioPath("wheelchair_gestures.yaml"), 3}).isOk());
+  EXPECT_TRUE(restartAndWait({scenarioPath("wheelchair_gestures.yaml"), 3}).isOk());
 }
 
 TEST_F(SimulationControllerTest, RemoteAndReviewModesSayWhyNothingIsOffered) {
