@@ -13,11 +13,13 @@ add_library(attendant_gui_lib STATIC
   console_controller.cpp
   console_options.cpp
   console_recorder.cpp
+  dock_names.cpp
   dress_patch_adapter.cpp
   enrolled_users_controller.cpp
   enrollment_adapter.cpp
   escort_overlay_adapter.cpp
   frame_work_meter.cpp
+  gait_top_adapter.cpp
   image_adapter.cpp
   main_window.cpp
   membership_adapter.cpp

@@ -52,6 +52,8 @@ void CameraOverlayFeeder::feed(const BridgeFrame& frame, int image_width, int im
   const CameraProjection camera = CameraProjection::kinectFor(image_width, image_height);
   const BaseProjection base(camera, base_from_optical_);
   if (frame.wheelchair) {
+    // The edges first, so the model's lines are drawn over them.
+    setLayer(view, straightEdgeLayer(*frame.wheelchair), frame.wheelchair->header.stamp);
     setLayer(view, barModelLayer(*frame.wheelchair, bar_edges_, base),
              frame.wheelchair->header.stamp);
   }

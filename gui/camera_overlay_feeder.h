@@ -1,5 +1,5 @@
-// Feeds the camera view's escort overlay layers (grip-bar model and
-// particles, face filter, gesture, obstacle) and the dress-colour patches
+// Feeds the camera view's escort overlay layers (grip-bar model, particles
+// and straight edges, face filter, gesture, obstacle) and the dress-colour patches
 // from the bridge's frames. The face estimate and its particles arrive on two
 // topics at different rates, so the latest of each is kept and the layer is
 // redrawn when either arrives. A layer whose data is older than the image

@@ -13,6 +13,7 @@
 #include "gui/console_controller.h"
 #include "gui/console_options.h"
 #include "gui/console_recorder.h"
+#include "gui/dock_names.h"
 #include "gui/enrolled_users_controller.h"
 #include "gui/main_window.h"
 #include "gui/remote_connection.h"
@@ -134,6 +135,11 @@ int runConsole(int argc, char** argv) {
   }
   for (const std::string& name : options.hidden_layers) {
     window.sceneView()->setLayerVisible(*widgets::Scene3dView::layerNamed(name), false);
+  }
+  // Checked by parseConsoleOptions; the behaviour's own front views come
+  // later (showViewsFor) and are overridden again there.
+  for (const std::string& name : options.raised_docks) {
+    window.raiseDock(QString::fromStdString(*dockObjectName(name)));
   }
   window.show();
   controller.setSceneRate(options.scene_rate_hz);

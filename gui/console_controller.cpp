@@ -32,6 +32,7 @@
 #include "widgets/membership_panel.h"
 #include "widgets/parameter_panel.h"
 #include "widgets/recognition_view.h"
+#include "widgets/scene3d_view.h"
 
 namespace attendant::gui {
 namespace {
@@ -52,7 +53,8 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
       bridge_(backend),
       scene_(std::make_unique<SceneFeeder>(backend.config(), backend.sourceInfo().behavior)),
       overlays_(
-          std::make_unique<CameraOverlayFeeder>(backend.config(), backend.sourceInfo().behavior)) {
+          std::make_unique<CameraOverlayFeeder>(backend.config(), backend.sourceInfo().behavior)),
+      sole_(soleSize(backend.config())) {
   window_.setSourceTitle(source_title_);
   auto fuzzy =
       recognition::FuzzyFusion::load(recognition::FuzzyFusionOptions::fromConfig(backend.config()));
@@ -87,6 +89,19 @@ ConsoleController::ConsoleController(Backend& backend, MainWindow& window,
             if (const auto body = bodyAt(*skeletons_, camera, pixel)) {
               window_.enrollmentPanel()->setPickedBody(*body);
             }
+          });
+  // The same pick from the person's cylinder in the 3D scene: the camera's
+  // skeleton of that track, which ENROLL_START's body= takes.
+  connect(window_.sceneView(), &widgets::Scene3dView::personClicked, this,
+          [this](quint32 track_id, quint32 body_id) {
+            if (body_id != 0) {
+              window_.enrollmentPanel()->setPickedBody(body_id);
+              return;
+            }
+            window_.statusBar()->showMessage(
+                tr("person %1 is not in the camera view: enrollment needs the camera to see them")
+                    .arg(track_id),
+                5000);
           });
   connect(enrollment, &widgets::EnrollmentPanel::cancelRequested, this, [this] {
     sendCommand(qs(msg::commandKindName(::attendant::Command_Kind_ENROLL_CANCEL)));
@@ -205,7 +220,10 @@ void ConsoleController::refresh() {
   for (const auto& sample : frame.attitude) {
     window_.attitudeView()->addSample(attitudeSample(*sample));
   }
-  for (const auto& gait : frame.gait) window_.gaitView()->addSample(gaitSample(*gait));
+  for (const auto& gait : frame.gait) {
+    window_.gaitView()->addSample(gaitSample(*gait));
+    window_.gaitView()->setTopState(gaitTopState(*gait, sole_));
+  }
   for (const auto& status : frame.enrollment) {
     window_.enrollmentPanel()->setProgress(enrollmentProgress(*status));
     if (status->state == msg::EnrollmentStatus::State::kDone && status->user_id != 0) {
@@ -288,6 +306,7 @@ void ConsoleController::backendRestarted(const QString& source_title) {
   SceneFeeder::clear(*window_.sceneView());
   scene_ = std::make_unique<SceneFeeder>(config, behavior);
   scene_->setMaxRate(scene_rate_hz_);
+  sole_ = soleSize(config);
   pending_commands_.clear();
   shown_speech_.clear();
   diagnostics_.reset();

@@ -17,6 +17,7 @@
 #include "backend/recognition/fusion/fuzzy_fusion.h"
 #include "gui/backend_bridge.h"
 #include "gui/frame_work_meter.h"
+#include "gui/gait_top_adapter.h"
 
 namespace attendant {
 class Backend;
@@ -111,6 +112,7 @@ class ConsoleController : public QObject {
   std::unique_ptr<SceneFeeder> scene_;
   double scene_rate_hz_ = 0.0;
   std::unique_ptr<CameraOverlayFeeder> overlays_;
+  SoleSize sole_;  // of the config in force, for the gait's support polygon
   // The fusion's rule file, loaded here only to draw its fuzzy sets; null
   // when it cannot be loaded (the panel then stays empty).
   std::unique_ptr<recognition::FuzzyFusion> fuzzy_sets_;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "gui/dock_names.h"
 #include "widgets/scene3d_view.h"
 
 namespace attendant::gui {
@@ -67,6 +68,17 @@ std::optional<int> parseConsoleOptions(int argc, char** argv, ConsoleOptions* op
   app.add_option("--hide-layer", options->hidden_layers,
                  "3D scene layer to start hidden (repeatable); the Layers menu shows it again")
       ->check(CLI::IsMember(widgets::Scene3dView::layerNames()));
+  app.add_option("--raise-dock", options->raised_docks,
+                 "Dock to bring to the front of its tab group (repeatable), shown even when the "
+                 "behaviour hides it, e.g. gait for a screenshot of the Gait view")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return dockObjectName(name)
+                       ? std::string()
+                       : "'" + name + "' names no dock; allowed, in any case: " + dockNameList() +
+                             ", or an object name (gaitDock)";
+          },
+          "DOCK"));
   app.add_option("--scene-rate", options->scene_rate_hz,
                  "3D scene updates (renders) per second at most, 0 for every refresh (30 Hz); "
                  "a render under Mesa llvmpipe costs more than the rest of a frame")

@@ -27,6 +27,9 @@ struct ConsoleOptions {
   std::string layout_file;               // an INI file for the dock layout instead of QSettings
   // 3D scene layers to start hidden (Scene3dView::layerNames()).
   std::vector<std::string> hidden_layers;
+  // Docks brought to the front of their tab group (dock_names.h), e.g. for a
+  // screenshot of a view that is behind another tab by default.
+  std::vector<std::string> raised_docks;
   double scene_rate_hz = 15.0;  // 3D scene updates per second at most; 0: every refresh
   std::string screenshot_path;
   double screenshot_after_s = 0.0;  // simulated seconds

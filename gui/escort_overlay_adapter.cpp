@@ -13,6 +13,9 @@ using widgets::OverlayItem;
 
 const QColor kBarColor(255, 40, 40);
 const QColor kBarParticleColor(0, 220, 255, 170);
+// White: every hue is taken, the skeletons' by body id among them.
+const QColor kStraightEdgeColor(255, 255, 255, 230);
+constexpr double kStraightEdgeWidth = 1.5;  // pixels: thinner than the model's lines
 const QColor kFaceParticleColor(255, 70, 255, 150);
 const QColor kFaceEstimateColor(255, 140, 255);
 const QColor kFaceFoundColor(60, 255, 90);
@@ -91,6 +94,17 @@ widgets::OverlayLayer barParticleLayer(const msg::ParticleSet& particles,
     if (const auto pixel = camera.project(pose.toIsometry() * bar_centre)) cloud.points << *pixel;
   }
   if (!cloud.points.isEmpty()) layer.items.append(cloud);
+  return layer;
+}
+
+widgets::OverlayLayer straightEdgeLayer(const msg::WheelchairEstimate& estimate) {
+  widgets::OverlayLayer layer{kStraightEdgeLayer, {}};
+  OverlayItem lines{OverlayItem::Kind::kLines, {}, kStraightEdgeColor, kStraightEdgeWidth, {}};
+  lines.points.reserve(2 * static_cast<int>(estimate.edges.size()));
+  for (const msg::ImageSegment& edge : estimate.edges) {
+    lines.points << QPointF(edge.from.x(), edge.from.y()) << QPointF(edge.to.x(), edge.to.y());
+  }
+  if (!lines.points.isEmpty()) layer.items.append(lines);
   return layer;
 }
 

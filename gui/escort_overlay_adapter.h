@@ -1,15 +1,15 @@
 // The escort perception's estimates -> camera overlay layers, each its own
 // toggle (short names, so all fit the camera view's toolbar): the grip-bar
 // model at the bar filter's estimate ("bar", red lines as in the paper) and
-// the filter's particles ("bar PF"), the face filter's particles with its
+// the filter's particles ("bar PF"), the straight image edges the filter
+// extracted (Canny + HoughLinesP) and weighs the model against ("edges"),
+// the face filter's particles with its
 // estimate and the "face found" mark ("face PF"), the gesture arrow from
 // hand to shoulder with phi and the recognised gesture ("gesture"), and the
 // nearest obstacle point with its distance ("obstacle"). The estimates are
-// in the base frame; BaseProjection puts them into the image.
-//
-// The straight edges the bar filter extracts (Canny + HoughLinesP) are not
-// published, only their number (WheelchairEstimate::lines), which the bar
-// model layer shows as text.
+// in the base frame; BaseProjection puts them into the image. The edges are
+// published in image pixels of the colour image the filter processed, the
+// one the camera view shows.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +24,7 @@ namespace attendant::gui {
 
 inline const QString kBarModelLayer = QStringLiteral("bar");
 inline const QString kBarParticleLayer = QStringLiteral("bar PF");
+inline const QString kStraightEdgeLayer = QStringLiteral("edges");
 inline const QString kFaceFilterLayer = QStringLiteral("face PF");
 inline const QString kGestureLayer = QStringLiteral("gesture");
 inline const QString kObstacleLayer = QStringLiteral("obstacle");
@@ -46,6 +47,10 @@ widgets::OverlayLayer barModelLayer(const msg::WheelchairEstimate& estimate,
 widgets::OverlayLayer barParticleLayer(const msg::ParticleSet& particles,
                                        const Eigen::Vector3d& bar_centre,
                                        const BaseProjection& camera);
+// The bar filter's straight edges of this frame as thin white segments,
+// where the message puts them (at most msg::kMaxWheelchairEdges, the longest;
+// the bar model layer's label counts all found).
+widgets::OverlayLayer straightEdgeLayer(const msg::WheelchairEstimate& estimate);
 // The face particles (either may be null), the estimate as a cross with its
 // summed weight against the threshold, and when the face is found a green
 // box of a face's size around the estimate labelled "FACE FOUND".

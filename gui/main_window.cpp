@@ -6,13 +6,16 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "gui/command_catalog.h"
 #include "widgets/attitude_monitor_view.h"
@@ -147,6 +150,20 @@ MainWindow::MainWindow(QWidget* parent)
 
   statusBar()->addPermanentWidget(diagnostics_, 1);
   buildMenus();
+  // The re-run's progress and its Cancel, at the status bar's left (the
+  // diagnostics take the rest, messages too), only while a re-run goes.
+  rerun_progress_ = new QProgressBar(this);
+  rerun_progress_->setObjectName("rerunProgress");
+  rerun_progress_->setRange(0, 100);
+  rerun_progress_->setFormat(tr("re-run %p %"));
+  rerun_progress_->setMaximumWidth(160);
+  rerun_progress_->hide();
+  cancel_rerun_button_ = new QToolButton(this);
+  cancel_rerun_button_->setObjectName("cancelRerunButton");
+  cancel_rerun_button_->setDefaultAction(cancel_rerun_);
+  cancel_rerun_button_->hide();
+  statusBar()->insertPermanentWidget(0, rerun_progress_);
+  statusBar()->insertPermanentWidget(1, cancel_rerun_button_);
   resize(1600, 1000);
   default_state_ = saveState(kLayoutVersion);
 }
@@ -192,6 +209,10 @@ void MainWindow::buildMenus() {
       tr("Run the session's sensors through the stages again with the parameter panel's values "
          "and compare the events with the recorded ones"));
   rerun_->setEnabled(false);
+  cancel_rerun_ = file->addAction(tr("&Cancel re-run"));
+  cancel_rerun_->setObjectName("cancelRerunAction");
+  cancel_rerun_->setToolTip(tr("Stop the re-run going; nothing of it is kept"));
+  cancel_rerun_->setEnabled(false);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
@@ -266,7 +287,7 @@ void MainWindow::setReviewMode(bool review) {
   review_ = review;
   timeline_dock_->setVisible(review);
   record_->setEnabled(!review);
-  rerun_->setEnabled(review);
+  rerun_->setEnabled(review && !rerunning_);
   if (!review) comparison_dock_->hide();
   // Enrollment captures the person in front of a live camera; a replayed
   // session has no one to capture (its user model is fixed by the recording).
@@ -274,6 +295,19 @@ void MainWindow::setReviewMode(bool review) {
   enrollment_->setToolTip(review ? tr("Enrollment needs a live robot or the simulator, not a "
                                       "recorded session")
                                  : QString());
+}
+
+void MainWindow::setRerunning(bool running) {
+  rerunning_ = running;
+  rerun_->setEnabled(review_ && !running);
+  cancel_rerun_->setEnabled(running);
+  cancel_rerun_button_->setVisible(running);
+  rerun_progress_->setValue(0);
+  rerun_progress_->setVisible(running);
+}
+
+void MainWindow::setRerunProgress(double fraction) {
+  rerun_progress_->setValue(static_cast<int>(100.0 * std::clamp(fraction, 0.0, 1.0)));
 }
 
 void MainWindow::showComparison() {
@@ -304,6 +338,22 @@ void MainWindow::showViewsFor(const QString& behavior) {
   }
   const QString front = following ? "recognitionDock" : escort ? "attitudeDock" : QString();
   if (auto* widget = findChild<QDockWidget*>(front)) widget->raise();
+  for (const QString& name : raised_docks_) {
+    if (auto* dock = findChild<QDockWidget*>(name)) {
+      dock->show();
+      dock->raise();
+    }
+  }
+}
+
+bool MainWindow::raiseDock(const QString& object_name) {
+  auto* dock = findChild<QDockWidget*>(object_name);
+  if (dock == nullptr) return false;
+  raised_docks_.removeAll(object_name);
+  raised_docks_.append(object_name);
+  dock->show();
+  dock->raise();
+  return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

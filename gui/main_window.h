@@ -5,11 +5,14 @@
 
 #include <QByteArray>
 #include <QMainWindow>
+#include <QStringList>
 
 class QAction;
 class QDockWidget;
 class QLabel;
+class QProgressBar;
 class QSettings;
+class QToolButton;
 
 namespace attendant::widgets {
 class AttitudeMonitorView;
@@ -53,6 +56,10 @@ class MainWindow : public QMainWindow {
   // and gait for escort, recognition and enrollment for following), and brings the main
   // one to the front of its tab group.
   void showViewsFor(const QString& behavior);
+  // Shows the dock of that object name and brings it to the front of its tab
+  // group, now and again after every showViewsFor(), whose choice it
+  // overrides (--raise-dock). False when there is no such dock.
+  bool raiseDock(const QString& object_name);
 
   widgets::CameraView* cameraView() const { return camera_; }
   widgets::CameraView* depthView() const { return depth_; }
@@ -84,6 +91,15 @@ class MainWindow : public QMainWindow {
   void setReviewMode(bool review);
   // File > Re-run with current parameters (review only; SessionReview acts on it).
   QAction* rerunAction() const { return rerun_; }
+  // File > Cancel re-run, also a button in the status bar while a re-run
+  // goes (SessionReview acts on it).
+  QAction* cancelRerunAction() const { return cancel_rerun_; }
+  QToolButton* cancelRerunButton() const { return cancel_rerun_button_; }
+  // A re-run is going: Re-run disabled, Cancel re-run enabled and shown
+  // with the re-run's progress bar.
+  void setRerunning(bool running);
+  void setRerunProgress(double fraction);  // 0..1
+  QProgressBar* rerunProgressBar() const { return rerun_progress_; }
   // A re-run's events beside the original's: a dock hidden until a
   // comparison is shown (review only).
   widgets::SessionComparisonView* comparisonView() const { return comparison_; }
@@ -127,8 +143,13 @@ class MainWindow : public QMainWindow {
   QAction* restart_ = nullptr;
   QAction* record_ = nullptr;
   QAction* rerun_ = nullptr;
+  QAction* cancel_rerun_ = nullptr;
+  QToolButton* cancel_rerun_button_ = nullptr;
+  QProgressBar* rerun_progress_ = nullptr;
   bool review_ = false;
-  QString shown_behavior_;  // the last one shown, for Reset layout
+  bool rerunning_ = false;
+  QString shown_behavior_;    // the last one shown, for Reset layout
+  QStringList raised_docks_;  // raiseDock()'s, in order: the last of a tab group is in front
   QList<QDockWidget*> docks_;
   QByteArray default_state_;
   QSettings* settings_ = nullptr;

@@ -111,10 +111,12 @@ std::vector<widgets::ScenePerson> PeopleTrails::update(const msg::PeopleTracks& 
         track.is_user || (tracks.user_track_id != 0 && track.id == tracks.user_track_id);
     widgets::ScenePerson person;
     person.id = track.id;
+    person.skeleton_body_id = track.skeleton_body_id;
     person.x = track.x;
     person.y = track.y;
     person.is_user = user;
     person.color = user ? kUserColor : kOtherPersonColor;
+    if (!user) person.outline = kOtherPersonOutline;
     // Camera-only people (id 0) have no identity across frames: no trail.
     if (track.id != 0) {
       Trail& trail = trails_[track.id];

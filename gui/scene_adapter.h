@@ -1,6 +1,7 @@
 // Backend messages -> the 3D scene view's plain data: the depth image as a
 // thinned coloured cloud in the robot base frame, laser points, poses,
-// people with trails (the user orange-red, others dark grey), the
+// people with trails (the user orange-red, others dark slate with light
+// rings and trails, as the thesis draws them: user red, others dark), the
 // wheelchair, particle sets, footsteps and the SLAM occupancy map.
 #pragma once
 
@@ -22,9 +23,13 @@
 
 namespace attendant::gui {
 
-// The person colours of the console (as the skeleton overlay draws them).
+// The person colours of the 3D scene (thesis: the user red/orange, other
+// people dark, the robot white, the goal yellow). Others are a dark slate,
+// with rings and a trail in a light slate that stand out from the
+// background (28, 31, 36) where the translucent body barely does.
 inline const QColor kUserColor(255, 90, 40);
-inline const QColor kOtherPersonColor(120, 124, 132);
+inline const QColor kOtherPersonColor(52, 60, 76);
+inline const QColor kOtherPersonOutline(150, 166, 192);
 
 struct DepthCloudOptions {
   Eigen::Isometry3d base_from_optical = Eigen::Isometry3d::Identity();

@@ -1,6 +1,8 @@
 #include "gui/session_rerun.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 #include "backend/io/session/mcap_reader.h"
 // The session writer has a method named `emit`, Qt's keyword macro.
@@ -16,6 +18,8 @@ namespace attendant::gui {
 namespace {
 
 constexpr int kPollMs = 100;
+
+Status cancelledStatus() { return failedPrecondition("the re-run was cancelled"); }
 
 // What the re-run's file says about itself: the recorded run's scenario
 // (so it can be re-run again), the re-run's own config, seed and source.
@@ -55,15 +59,19 @@ Status SessionRerun::start(const std::string& session_path, const Config& config
   progress_ = 0.0;
   events_.clear();
   cancel_ = false;
+  cancelled_ = false;
   done_ = false;
   worker_ = std::thread(&SessionRerun::work, this, session_path, config, seed);
   timer_.start(kPollMs);
   return Status::ok();
 }
 
-void SessionRerun::cancel() { cancel_ = true; }
+void SessionRerun::cancel() {
+  if (running()) cancel_ = true;
+}
 
 void SessionRerun::work(std::string session_path, Config config, std::uint64_t seed) {
+  const std::string partial = output_path_ + kPartialSuffix;
   const auto run = [&]() -> Status {
     BackendOptions options;
     options.session_path = session_path;
@@ -73,6 +81,7 @@ void SessionRerun::work(std::string session_path, Config config, std::uint64_t s
     options.config = std::move(config);
     auto created = Backend::create(std::move(options));
     if (!created.isOk()) return created.status();
+    if (cancel_) return cancelledStatus();
     Backend& backend = *created.value();
     auto recorder_options = session::RecorderOptions::fromConfig(backend.config());
     if (!recorder_options.isOk()) return recorder_options.status();
@@ -80,7 +89,7 @@ void SessionRerun::work(std::string session_path, Config config, std::uint64_t s
     recorder_options->lossless = true;
     auto description = describe(session_path, backend);
     if (!description.isOk()) return description.status();
-    auto recorder = session::SessionRecorder::start(backend.bus(), backend.clock(), output_path_,
+    auto recorder = session::SessionRecorder::start(backend.bus(), backend.clock(), partial,
                                                     recorder_options.value(), description.value());
     if (!recorder.isOk()) return recorder.status();
     const Stamp start = backend.now();
@@ -89,19 +98,32 @@ void SessionRerun::work(std::string session_path, Config config, std::uint64_t s
       progress_ = std::clamp((backend.now() - start).toSeconds() / duration, 0.0, 1.0);
     }
     const Status stopped = recorder.value()->stop();
-    if (cancel_) return failedPrecondition("the re-run was cancelled");
+    if (cancel_) return cancelledStatus();
     if (!stopped.isOk()) return stopped;
     // Read back here, not on the GUI thread: a long session takes a while.
-    auto events = readSessionEvents(output_path_);
+    auto events = readSessionEvents(partial);
     if (!events.isOk()) return events.status();
+    if (cancel_) return cancelledStatus();
+    std::error_code renamed;
+    std::filesystem::rename(partial, output_path_, renamed);
+    if (renamed) {
+      return internalError("the re-run's recording could not be renamed to '" + output_path_ +
+                           "': " + renamed.message());
+    }
     events_ = std::move(events.value());
     return Status::ok();
   };
   const Status status = run();
+  if (!status.isOk()) {
+    // Whatever was written is incomplete or unwanted.
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+  }
   {
     std::lock_guard<std::mutex> lock(result_mutex_);
     result_ = status;
   }
+  cancelled_ = !status.isOk() && cancel_;
   done_ = true;
 }
 
@@ -117,8 +139,10 @@ void SessionRerun::poll() {
     std::lock_guard<std::mutex> lock(result_mutex_);
     status = result_;
   }
-  progress_ = 1.0;
-  emit progressed(1.0);
+  if (status.isOk()) {
+    progress_ = 1.0;
+    emit progressed(1.0);
+  }
   emit finished(status.isOk(), QString::fromStdString(status.message()));
 }
 

@@ -5,6 +5,9 @@
 // file, as `attendant-backend --session F --replay rerun --record OUT` does,
 // then reads the events back from that file (readSessionEvents). The GUI
 // polls the progress on a timer; no signal crosses threads.
+// The recording goes to OUT + kPartialSuffix and is renamed to OUT only when
+// the re-run is complete, so OUT never names a half-written file: a
+// cancelled or failed re-run removes what it wrote.
 #pragma once
 
 #include <QObject>
@@ -23,6 +26,8 @@
 
 namespace attendant::gui {
 
+inline constexpr const char* kPartialSuffix = ".partial";
+
 // GUI thread only (the worker it starts touches nothing of Qt).
 class SessionRerun : public QObject {
   Q_OBJECT
@@ -38,8 +43,16 @@ class SessionRerun : public QObject {
   // config the session's stages refuse) come with finished().
   Status start(const std::string& session_path, const Config& config, std::uint64_t seed,
                const std::string& output_path);
+  // Asks the worker to stop; returns at once. It stops after the simulation
+  // step it is in (one tick, milliseconds), removes its partial output, and
+  // finished(false, ...) follows with cancelled() true. A no-op when no
+  // re-run is going.
   void cancel();
   bool running() const { return worker_.joinable(); }
+  // cancel() was called on the re-run going now (it is winding down).
+  bool cancelling() const { return running() && cancel_.load(); }
+  // The last re-run ended because it was cancelled (valid after finished()).
+  bool cancelled() const { return cancelled_.load(); }
   // 0..1 of the recorded duration re-run so far.
   double progress() const { return progress_.load(); }
   QString outputPath() const { return QString::fromStdString(output_path_); }
@@ -48,7 +61,8 @@ class SessionRerun : public QObject {
 
  signals:
   void progressed(double fraction);
-  // ok: `output_path` is complete; otherwise `message` says why not.
+  // ok: `output_path` is complete; otherwise `message` says why not, and
+  // nothing is left at `output_path` (nor at its partial name).
   void finished(bool ok, const QString& message);
 
  private:
@@ -59,6 +73,7 @@ class SessionRerun : public QObject {
   std::atomic<double> progress_{0.0};
   std::atomic<bool> cancel_{false};
   std::atomic<bool> done_{false};
+  std::atomic<bool> cancelled_{false};  // set by the worker before done_
   std::mutex result_mutex_;
   Status result_;                        // the worker's outcome, read after done_
   QVector<widgets::EventEntry> events_;  // written by the worker before done_

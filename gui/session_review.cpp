@@ -101,6 +101,7 @@ SessionReview::SessionReview(Backend& backend, ConsoleController& controller, Ma
     const Status started = rerunWithCurrentParameters();
     if (!started.isOk()) report(qs(started.message()));
   });
+  connect(window_.cancelRerunAction(), &QAction::triggered, this, &SessionReview::cancelRerun);
   connect(window_.comparisonView(), &widgets::SessionComparisonView::timeRequested, this,
           &SessionReview::seek);
 }
@@ -246,6 +247,8 @@ Status SessionReview::rerunWithCurrentParameters() {
   if (!rerun_) {
     rerun_ = std::make_unique<SessionRerun>();
     connect(rerun_.get(), &SessionRerun::progressed, this, [this](double fraction) {
+      window_.setRerunProgress(fraction);
+      if (rerun_->cancelling()) return;  // "cancelling" stays up until it has stopped
       window_.statusBar()->showMessage(
           tr("re-running the session\u2026 %1 %").arg(static_cast<int>(100 * fraction)));
     });
@@ -257,13 +260,26 @@ Status SessionReview::rerunWithCurrentParameters() {
   const Status started =
       rerun_->start(session_path_, backend_.config(), backend_.seed(), path.toStdString());
   if (!started.isOk()) return started;
-  window_.rerunAction()->setEnabled(false);
+  window_.setRerunning(true);
   window_.statusBar()->showMessage(tr("re-running the session\u2026"));
   return Status::ok();
 }
 
+void SessionReview::cancelRerun() {
+  if (!rerunning()) return;
+  rerun_->cancel();
+  window_.cancelRerunAction()->setEnabled(false);  // once is enough
+  window_.statusBar()->showMessage(tr("cancelling the re-run\u2026"));
+}
+
 void SessionReview::onRerunFinished(bool ok, const QString& message) {
-  window_.rerunAction()->setEnabled(true);
+  window_.setRerunning(false);
+  if (!ok && rerun_->cancelled()) {
+    // The comparison dock keeps the last completed re-run, if any.
+    report(tr("re-run cancelled"));
+    emit rerunCancelled();
+    return;
+  }
   if (!ok) {
     report(tr("re-run failed: %1").arg(message));
     emit rerunCompared(false);

@@ -61,6 +61,10 @@ class SessionReview : public QObject {
   // recorded one with the parameter panel's edits); the comparison dock
   // shows the outcome when it is done. Refused while one is going.
   Status rerunWithCurrentParameters();
+  // Stops the re-run going (File > Cancel re-run): it ends within a
+  // simulation step, keeps no file, and the console is back to where it was
+  // before the re-run (Re-run enabled, the last comparison, if any, shown).
+  void cancelRerun();
   bool rerunning() const;
   // The parameters the re-run changes from those the session was opened
   // with: "attitude.threshold 2.5 → 0.5"; empty when none.
@@ -69,6 +73,8 @@ class SessionReview : public QObject {
  signals:
   // The comparison of the last re-run is shown (or it failed: !ok).
   void rerunCompared(bool ok);
+  // The re-run was cancelled and has stopped.
+  void rerunCancelled();
 
  private:
   void onRerunFinished(bool ok, const QString& message);

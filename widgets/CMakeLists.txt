@@ -17,6 +17,7 @@ add_library(attendant_widgets STATIC
   event_filter_proxy.cpp
   event_log_model.cpp
   event_log_view.cpp
+  gait_top_view.cpp
   gait_view.cpp
   membership_panel.cpp
   parameter_panel.cpp

@@ -235,8 +235,9 @@ void EnrollmentPanel::setPickedBody(quint32 body_id) {
 }
 
 QString EnrollmentPanel::pickedText() const {
-  return picked_body_ != 0 ? tr("body %1 (clicked in the camera view)").arg(picked_body_)
-                           : tr("nearest the camera's axis (click a person to choose)");
+  return picked_body_ != 0
+             ? tr("body %1 (clicked in the camera view or the 3D scene)").arg(picked_body_)
+             : tr("nearest the camera's axis (click a person to choose)");
 }
 
 void EnrollmentPanel::onStart() {

@@ -1,5 +1,5 @@
 // Enrolling a person from the console: who (the person clicked in the camera
-// view, else the one nearest the camera's axis), a name, their consent, Start
+// view or the 3D scene, else the one nearest the camera's axis), a name, their consent, Start
 // and Cancel, the capture's progress with live quality feedback (samples so
 // far, the last rejection), the validation result when training is done
 // (FAR/FRR and the genuine/impostor score distributions behind them), and
@@ -57,7 +57,7 @@ class EnrollmentPanel : public QWidget {
   void showReply(const QString& request, bool accepted, const QString& reason);
   // Disconnected: no request can be sent.
   void setConnected(bool connected);
-  // The person clicked in the camera view (their skeleton's body id), or
+  // The person clicked in the camera view or the 3D scene (their skeleton's body id), or
   // 0: the person nearest the camera's axis. Start enrolls that person.
   void setPickedBody(quint32 body_id);
   quint32 pickedBody() const { return picked_body_; }

@@ -1,9 +1,12 @@
-// The walking pattern over time: lateral ZMP reference and actual with the
-// COG, the pushing offset and the hand force, and the support phase along
-// the bottom (double support, single support on the left or right foot).
+// The walking pattern from above (GaitTopView: feet, planned steps, support
+// polygon, ZMP and COG) and, beside it, over time: lateral ZMP reference and
+// actual with the COG, the pushing offset and the hand force, and the support
+// phase along the bottom (double support, single support on the left or right).
 #pragma once
 
 #include <QWidget>
+
+#include "widgets/gait_top_view.h"
 
 class QLabel;
 
@@ -32,12 +35,15 @@ class GaitView : public QWidget {
   explicit GaitView(QWidget* parent = nullptr);
 
   void addSample(const GaitSample& sample);
+  void setTopState(const GaitTopState& state) { top_->setState(state); }
   // Forgets every sample (a restarted simulation starts again at t = 0).
   void clear();
   TimeSeriesPlot* zmpPlot() const { return zmp_; }
   TimeSeriesPlot* forcePlot() const { return force_; }
+  GaitTopView* topView() const { return top_; }
 
  private:
+  GaitTopView* top_;
   TimeSeriesPlot* zmp_;
   TimeSeriesPlot* force_;
   QLabel* summary_;

@@ -29,7 +29,9 @@ struct SceneCloud {
 };
 
 // A person as an upright cylinder standing at (x, y) (world frame), with the
-// track's recent positions as a trail.
+// track's recent positions as a trail. A valid `outline` draws a ring of
+// that colour round the cylinder's top and foot and colours the trail, so a
+// dark person stays visible against the dark background.
 struct ScenePerson {
   std::uint32_t id = 0;
   double x = 0.0;        // m
@@ -37,8 +39,12 @@ struct ScenePerson {
   double height = 1.7;   // m
   double radius = 0.22;  // m
   QColor color;
+  QColor outline;  // invalid: no rings, the trail a little lighter than `color`
   bool is_user = false;
   QVector<QPointF> trail;  // m, world frame, oldest first
+  // The skeleton the camera associates with the track (0: not in the camera
+  // view now), so a click on the person can pick them for enrollment.
+  std::uint32_t skeleton_body_id = 0;
 };
 
 // A sampled estimate (robot frame), e.g. a particle filter: points, or pose

@@ -23,10 +23,12 @@
 #include <vtkSmartPointer.h>
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolButton>
@@ -34,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace attendant::widgets {
@@ -48,6 +51,8 @@ constexpr double kBehindHeight = 3.0;       // m above the floor
 constexpr double kBehindLookAhead = 1.5;    // m ahead of the robot
 constexpr double kBehindViewAngle = 45.0;   // deg, vertical
 constexpr double kPersonOpacity = 0.6;
+constexpr int kRingSegments = 32;         // per person outline ring
+constexpr double kRingLift = 0.02;        // m, rings above the floor grid and the top cap
 constexpr double kFootLength = 0.22;      // m
 constexpr double kFootWidth = 0.10;       // m
 constexpr double kFootThickness = 0.015;  // m
@@ -59,6 +64,9 @@ constexpr double kArrowHead = 0.04;    // m
 constexpr int kOccupiedPercent = 65;   // map_server's occupied_thresh
 constexpr int kFreePercent = 20;       // map_server's free_thresh, rounded
 constexpr int kLayerCount = 7;
+// m beyond a person's radius where a click on the floor still picks them
+// (their foot ring, trail end, or a thin cylinder seen from far above).
+constexpr double kPickSlack = 0.25;
 // Indexed by Scene3dView::Layer.
 constexpr std::array<const char*, kLayerCount> kLayerNames{
     "cloud", "laser", "map", "people", "trails", "particles", "footsteps"};
@@ -270,6 +278,43 @@ void buildWheelchair(vtkPolyData* out) {
   mesh.build(out);
 }
 
+using Vec3 = std::array<double, 3>;
+
+// The first point of the segment from -> to (as a fraction t in [0, 1] of
+// its length) on the upright cylinder of `person`: its side between the
+// floor and the top, or its top cap. Nothing when the segment misses it.
+std::optional<double> segmentHitsPerson(const Vec3& from, const Vec3& to,
+                                        const ScenePerson& person) {
+  const Vec3 d{to[0] - from[0], to[1] - from[1], to[2] - from[2]};
+  const double ox = from[0] - person.x;
+  const double oy = from[1] - person.y;
+  const double r2 = person.radius * person.radius;
+  std::optional<double> best;
+  auto consider = [&](double t) {
+    if (t >= 0.0 && t <= 1.0 && (!best || t < *best)) best = t;
+  };
+  // Side: |o + t d|^2 = r^2 in the floor plane, the nearer root, inside 0..height.
+  const double a = d[0] * d[0] + d[1] * d[1];
+  if (a > 1e-12) {
+    const double b = 2.0 * (ox * d[0] + oy * d[1]);
+    const double c = ox * ox + oy * oy - r2;
+    const double disc = b * b - 4.0 * a * c;
+    if (disc >= 0.0) {
+      const double t = (-b - std::sqrt(disc)) / (2.0 * a);
+      const double z = from[2] + t * d[2];
+      if (z >= 0.0 && z <= person.height) consider(t);
+    }
+  }
+  // Top cap (what the top view sees).
+  if (std::abs(d[2]) > 1e-12) {
+    const double t = (person.height - from[2]) / d[2];
+    const double x = ox + t * d[0];
+    const double y = oy + t * d[1];
+    if (x * x + y * y <= r2) consider(t);
+  }
+  return best;
+}
+
 vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, bool scalars) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data);
@@ -295,13 +340,15 @@ struct Scene3dView::Impl {
   vtkNew<vtkPolyData> laser_data;
   vtkNew<vtkPolyData> chair_data;
   vtkNew<vtkPolyData> trail_data;
+  vtkNew<vtkPolyData> outline_data;  // the people's rings (People layer)
   vtkNew<vtkPolyData> footstep_data;
   vtkNew<vtkPolyData> goal_data;
   vtkNew<vtkCylinderSource> cylinder;
   vtkNew<vtkPlaneSource> map_plane;
   vtkNew<vtkImageData> map_image;
   vtkNew<vtkTexture> map_texture;
-  vtkSmartPointer<vtkActor> grid, robot, cloud, laser, chair, trails, footsteps, goal, map;
+  vtkSmartPointer<vtkActor> grid, robot, cloud, laser, chair, trails, outlines, footsteps, goal,
+      map;
   std::vector<vtkSmartPointer<vtkActor>> people;  // pool, grown on demand
   struct ParticleLayer {
     vtkSmartPointer<vtkPolyData> data;
@@ -310,6 +357,9 @@ struct Scene3dView::Impl {
   };
   std::map<QString, ParticleLayer> particles;
   std::size_t people_shown = 0;
+  std::vector<ScenePerson> people_data;  // the last setPeople(), for picking
+  QPoint press_pos;                      // canvas, px: the left press a click starts with
+  bool press_pending = false;
   bool map_loaded = false;
   std::array<bool, kLayerCount> shown{};
   std::array<QAction*, kLayerCount> layer_actions{};
@@ -333,6 +383,7 @@ struct Scene3dView::Impl {
     laser->SetVisibility(isShown(Layer::kLaser));
     map->SetVisibility(isShown(Layer::kMap) && map_loaded);
     trails->SetVisibility(isShown(Layer::kTrails));
+    outlines->SetVisibility(isShown(Layer::kPeople));
     footsteps->SetVisibility(isShown(Layer::kFootsteps));
     for (std::size_t i = 0; i < people.size(); ++i) {
       people[i]->SetVisibility(isShown(Layer::kPeople) && i < people_shown);
@@ -404,6 +455,7 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   Impl& d = *impl_;
   d.vtk = new QVTKOpenGLNativeWidget(this);
   d.vtk->setObjectName("scene3dCanvas");
+  d.vtk->installEventFilter(this);
   // No multisampling: VTK's default of 8 samples costs llvmpipe (software
   // rendering, the usual case on the robot's laptop and in CI) several times
   // the frame time.
@@ -432,6 +484,9 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.trails = makeActor(d.trail_data, true);
   d.trails->GetProperty()->SetLineWidth(2.5f);
   d.trails->GetProperty()->LightingOff();
+  d.outlines = makeActor(d.outline_data, true);
+  d.outlines->GetProperty()->SetLineWidth(2.0f);
+  d.outlines->GetProperty()->LightingOff();
   d.footsteps = makeActor(d.footstep_data, true);
   d.goal = makeActor(d.goal_data, true);
   d.goal->SetVisibility(false);
@@ -456,8 +511,9 @@ Scene3dView::Scene3dView(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.map->GetProperty()->SetColor(1.0, 1.0, 1.0);
   d.map->SetVisibility(false);
   d.shown.fill(true);
-  for (vtkActor* actor : {d.map.Get(), d.grid.Get(), d.robot.Get(), d.cloud.Get(), d.laser.Get(),
-                          d.chair.Get(), d.trails.Get(), d.footsteps.Get(), d.goal.Get()}) {
+  for (vtkActor* actor :
+       {d.map.Get(), d.grid.Get(), d.robot.Get(), d.cloud.Get(), d.laser.Get(), d.chair.Get(),
+        d.trails.Get(), d.outlines.Get(), d.footsteps.Get(), d.goal.Get()}) {
     d.renderer->AddActor(actor);
   }
   d.updateGrid();
@@ -615,6 +671,7 @@ void Scene3dView::setParticles(const QString& name, const SceneParticles& partic
 
 void Scene3dView::setPeople(const std::vector<ScenePerson>& people) {
   Impl& d = *impl_;
+  d.people_data = people;
   while (d.people.size() < people.size()) {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(d.cylinder->GetOutputPort());
@@ -627,6 +684,7 @@ void Scene3dView::setPeople(const std::vector<ScenePerson>& people) {
     d.people.push_back(actor);
   }
   MeshBuilder trails;
+  MeshBuilder outlines;
   d.people_shown = people.size();
   for (std::size_t i = 0; i < people.size(); ++i) {
     vtkActor* actor = d.people[i];
@@ -635,9 +693,22 @@ void Scene3dView::setPeople(const std::vector<ScenePerson>& people) {
     actor->SetPosition(person.x, person.y, 0.5 * person.height);
     actor->GetProperty()->SetColor(person.color.redF(), person.color.greenF(),
                                    person.color.blueF());
-    trails.polyline(person.trail, 0.02, rgbOf(person.color.lighter(120)));
+    const bool outlined = person.outline.isValid();
+    trails.polyline(person.trail, 0.02,
+                    rgbOf(outlined ? person.outline : person.color.lighter(120)));
+    if (!outlined) continue;
+    // Rings round the top and the foot: the outline of a dark body.
+    QVector<QPointF> ring;
+    for (int k = 0; k <= kRingSegments; ++k) {
+      const double a = 2.0 * M_PI * k / kRingSegments;
+      ring.append(
+          QPointF(person.x + person.radius * std::cos(a), person.y + person.radius * std::sin(a)));
+    }
+    outlines.polyline(ring, person.height + kRingLift, rgbOf(person.outline));
+    outlines.polyline(ring, kRingLift, rgbOf(person.outline));
   }
   trails.build(d.trail_data);
+  outlines.build(d.outline_data);
   d.applyVisibility();
   scheduleRender();
 }
@@ -755,6 +826,105 @@ QImage Scene3dView::grabFrame() {
 }
 
 double Scene3dView::lastRenderMs() const { return impl_->last_render_ms; }
+
+QWidget* Scene3dView::canvas() const { return impl_->vtk; }
+
+const std::vector<ScenePerson>& Scene3dView::people() const { return impl_->people_data; }
+
+// VTK's display coordinates are device pixels from the bottom left; the
+// canvas's are logical pixels from the top left (as QVTKInteractorAdapter
+// converts the mouse events).
+std::optional<QPointF> Scene3dView::worldToCanvas(double x, double y, double z) const {
+  const Impl& d = *impl_;
+  vtkCamera* camera = d.renderer->GetActiveCamera();
+  double to_point[3], direction[3];
+  camera->GetDirectionOfProjection(direction);
+  const double* eye = camera->GetPosition();
+  to_point[0] = x - eye[0];
+  to_point[1] = y - eye[1];
+  to_point[2] = z - eye[2];
+  const bool in_front =
+      camera->GetParallelProjection() ||
+      to_point[0] * direction[0] + to_point[1] * direction[1] + to_point[2] * direction[2] > 0.0;
+  if (!in_front) return std::nullopt;
+  d.renderer->SetWorldPoint(x, y, z, 1.0);
+  d.renderer->WorldToDisplay();
+  double display[3];
+  d.renderer->GetDisplayPoint(display);
+  const double ratio = d.vtk->devicePixelRatioF();
+  const int height = d.window->GetSize()[1];
+  return QPointF(display[0] / ratio, (height - 1 - display[1]) / ratio);
+}
+
+std::optional<ScenePerson> Scene3dView::personAt(const QPointF& pos) const {
+  const Impl& d = *impl_;
+  if (!d.isShown(Layer::kPeople) || d.people_data.empty()) return std::nullopt;
+  const double ratio = d.vtk->devicePixelRatioF();
+  const int height = d.window->GetSize()[1];
+  const double display_x = pos.x() * ratio;
+  const double display_y = height - 1 - pos.y() * ratio;
+  // The segment through the pixel from the near to the far clipping plane.
+  d.renderer->ResetCameraClippingRange();
+  auto unproject = [&](double depth) {
+    d.renderer->SetDisplayPoint(display_x, display_y, depth);
+    d.renderer->DisplayToWorld();
+    double world[4];
+    d.renderer->GetWorldPoint(world);
+    return Vec3{world[0], world[1], world[2]};
+  };
+  const Vec3 near_point = unproject(0.0);
+  const Vec3 far_point = unproject(1.0);
+  std::optional<std::size_t> hit;
+  double hit_t = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < d.people_data.size(); ++i) {
+    const auto t = segmentHitsPerson(near_point, far_point, d.people_data[i]);
+    if (t && *t < hit_t) {
+      hit = i;
+      hit_t = *t;
+    }
+  }
+  if (hit) return d.people_data[*hit];
+  // Missed every body: the person standing nearest the floor point.
+  const double dz = far_point[2] - near_point[2];
+  if (std::abs(dz) < 1e-12) return std::nullopt;
+  const double t = -near_point[2] / dz;
+  if (t < 0.0 || t > 1.0) return std::nullopt;
+  const double fx = near_point[0] + t * (far_point[0] - near_point[0]);
+  const double fy = near_point[1] + t * (far_point[1] - near_point[1]);
+  double best_gap = kPickSlack;
+  for (std::size_t i = 0; i < d.people_data.size(); ++i) {
+    const ScenePerson& person = d.people_data[i];
+    const double gap = std::hypot(fx - person.x, fy - person.y) - person.radius;
+    if (gap <= best_gap) {
+      best_gap = gap;
+      hit = i;
+    }
+  }
+  if (hit) return d.people_data[*hit];
+  return std::nullopt;
+}
+
+bool Scene3dView::eventFilter(QObject* watched, QEvent* event) {
+  Impl& d = *impl_;
+  if (watched != d.vtk) return QWidget::eventFilter(watched, event);
+  if (event->type() == QEvent::MouseButtonPress) {
+    const auto* mouse = static_cast<QMouseEvent*>(event);
+    d.press_pending = mouse->button() == Qt::LeftButton && mouse->modifiers() == Qt::NoModifier;
+    d.press_pos = mouse->pos();
+  } else if (event->type() == QEvent::MouseButtonRelease) {
+    const auto* mouse = static_cast<QMouseEvent*>(event);
+    const bool click =
+        d.press_pending && mouse->button() == Qt::LeftButton &&
+        (mouse->pos() - d.press_pos).manhattanLength() <= QApplication::startDragDistance();
+    d.press_pending = false;
+    if (click) {
+      if (const auto person = personAt(mouse->pos())) {
+        emit personClicked(person->id, person->skeleton_body_id);
+      }
+    }
+  }
+  return false;  // VTK's interactor gets every event too
+}
 
 std::size_t Scene3dView::cloudPoints() const { return impl_->cloud_points; }
 

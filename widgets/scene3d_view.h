@@ -83,8 +83,30 @@ class Scene3dView : public QWidget {
   double lastRenderMs() const;
   std::size_t cloudPoints() const;
 
+  // Picking a person with the mouse (the enrollment's "click a person").
+  // The widget that takes the mouse; the positions below are in its
+  // coordinates, valid once it has been shown (VTK knows its size then).
+  QWidget* canvas() const;
+  // Where a world point is drawn; nothing when it is behind the camera.
+  std::optional<QPointF> worldToCanvas(double x, double y, double z) const;
+  // The person drawn at `pos`, nearest the camera: the ray through the pixel
+  // against each person's cylinder (side and top), else the person standing
+  // nearest where the ray meets the floor, within 0.25 m of their cylinder.
+  // Nothing when the People layer is hidden.
+  std::optional<ScenePerson> personAt(const QPointF& pos) const;
+  // The people of the last setPeople(), world frame.
+  const std::vector<ScenePerson>& people() const;
+
  signals:
   void rendered(double milliseconds, int cloud_points);
+  // A left click on a person (press and release without a drag, which
+  // orbits): their track id and skeleton body id (0: not in the camera view).
+  void personClicked(quint32 track_id, quint32 skeleton_body_id);
+
+ protected:
+  // The canvas's left press and release, to tell a click from an orbit;
+  // VTK still gets every event.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   struct Impl;

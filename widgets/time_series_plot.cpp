@@ -144,7 +144,10 @@ void TimeSeriesPlot::paintEvent(QPaintEvent*) {
   small.setPointSizeF(std::max(6.0, small.pointSizeF() - 1.5));
   painter.setFont(small);
   const double step = niceStep(hi - lo);
-  for (double v = std::ceil(lo / step) * step; v <= hi; v += step) {
+  // Multiples of the step counted in integers, so zero is exactly 0 (summing
+  // steps labelled it "4.7e-18").
+  for (double i = std::ceil(lo / step); i * step <= hi; ++i) {
+    const double v = i * step;
     const double y = toWidget(t0, v).y();
     painter.setPen(QColor(50, 54, 62));
     painter.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));

@@ -119,9 +119,25 @@ void toProto(const WheelchairEstimate& in, ::attendant::WheelchairEstimate* out)
   out->set_spread_yaw(in.spread_yaw);
   out->set_points(in.points);
   out->set_lines(in.lines);
+  const int n = static_cast<int>(in.edges.size());
+  out->mutable_edge_u0()->Reserve(n);
+  out->mutable_edge_v0()->Reserve(n);
+  out->mutable_edge_u1()->Reserve(n);
+  out->mutable_edge_v1()->Reserve(n);
+  for (const ImageSegment& edge : in.edges) {
+    out->add_edge_u0(edge.from.x());
+    out->add_edge_v0(edge.from.y());
+    out->add_edge_u1(edge.to.x());
+    out->add_edge_v1(edge.to.y());
+  }
 }
 
 WheelchairEstimate fromProto(const ::attendant::WheelchairEstimate& in) {
+  const int n = in.edge_u0_size();
+  if (in.edge_v0_size() != n || in.edge_u1_size() != n || in.edge_v1_size() != n) {
+    throw std::invalid_argument(
+        "WheelchairEstimate: edge_u0, edge_v0, edge_u1, edge_v1 differ in length");
+  }
   WheelchairEstimate out;
   out.header = {fromProto(in.timestamp()), in.frame_id()};
   out.pose = {in.x(), in.y(), in.yaw()};
@@ -132,6 +148,12 @@ WheelchairEstimate fromProto(const ::attendant::WheelchairEstimate& in) {
   out.spread_yaw = in.spread_yaw();
   out.points = in.points();
   out.lines = in.lines();
+  out.edges.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    ImageSegment& edge = out.edges[static_cast<std::size_t>(i)];
+    edge.from = {in.edge_u0(i), in.edge_v0(i)};
+    edge.to = {in.edge_u1(i), in.edge_v1(i)};
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@ namespace attendant::msg {
 ATTENDANT_PROTO_OF(ObstacleEstimate, ::attendant::ObstacleEstimate);
 // fromProto throws std::invalid_argument when the packed arrays differ in length.
 ATTENDANT_PROTO_OF(ParticleSet, ::attendant::ParticleSet);
+// fromProto throws std::invalid_argument when the edge arrays differ in length.
 ATTENDANT_PROTO_OF(WheelchairEstimate, ::attendant::WheelchairEstimate);
 ATTENDANT_PROTO_OF(FaceEstimate, ::attendant::FaceEstimate);
 // fromProto throws std::invalid_argument when the point arrays differ in length.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -39,6 +40,17 @@ struct ParticleSet {
   Eigen::Isometry3d estimate = Eigen::Isometry3d::Identity();  // base frame
 };
 
+// A straight edge in the colour image: pixels, u right, v down, pixel
+// centres at integer coordinates (the camera overlay's convention).
+struct ImageSegment {
+  Eigen::Vector2f from = Eigen::Vector2f::Zero();
+  Eigen::Vector2f to = Eigen::Vector2f::Zero();
+};
+
+// At most this many straight edges go into a WheelchairEstimate (the
+// longest), so the message stays small (16 bytes each).
+inline constexpr std::size_t kMaxWheelchairEdges = 64;
+
 struct WheelchairEstimate {
   Header header;
   Pose2D pose;  // the bar model frame (floor below the bar's centre) in the base frame
@@ -48,7 +60,10 @@ struct WheelchairEstimate {
   double spread_xy = 0.0;   // m
   double spread_yaw = 0.0;  // rad
   std::uint32_t points = 0;
-  std::uint32_t lines = 0;
+  std::uint32_t lines = 0;  // straight edges found (also those beyond `edges`)
+  // The longest of them, at most kMaxWheelchairEdges, in the colour image
+  // the filter processed.
+  std::vector<ImageSegment> edges;
 };
 
 struct FaceEstimate {

@@ -57,6 +57,11 @@ TEST(ConsoleAppTest, UsageErrorsExitWithCode2AndAMessage) {
   const ConsoleRun layer = runConsole({"--hide-layer", "walls"}, 20000);
   EXPECT_EQ(layer.exit_code, 2) << layer.output.toStdString();
   EXPECT_TRUE(layer.output.contains("map")) << layer.output.toStdString();
+  // So does an unknown dock, with the docks there are.
+  const ConsoleRun dock = runConsole({"--raise-dock", "gaitt"}, 20000);
+  EXPECT_EQ(dock.exit_code, 2) << dock.output.toStdString();
+  EXPECT_TRUE(dock.output.contains("'gaitt' names no dock")) << dock.output.toStdString();
+  EXPECT_TRUE(dock.output.contains("attitude (Attitude monitor)")) << dock.output.toStdString();
 }
 
 TEST(ConsoleAppTest, ConnectErrorsNameTheProblem) {

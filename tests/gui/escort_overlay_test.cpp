@@ -1,11 +1,12 @@
 // Escort estimates and skeletons -> camera overlay layers: where the grip-bar
-// model, particles, face filter, gesture arrow, obstacle point and dress
-// patches land in the image, checked against hand-computed projections and
-// against the pixels the camera view draws.
+// model, particles, straight edges, face filter, gesture arrow, obstacle
+// point and dress patches land in the image, checked against hand-computed
+// projections and against the pixels the camera view draws.
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QPixmap>
+#include <algorithm>
 #include <cmath>
 
 #include "backend/core/config/config.h"
@@ -159,6 +160,75 @@ TEST_F(OverlayViewTest, BarModelAtTheHoldingPoseIsDrawnRedOnTheBar) {
   EXPECT_LT(drawn.green(), 90);
   view_.setLayerVisible(kBarModelLayer, false);
   EXPECT_LT(colorAt(QPointF(pixel.x(), pixel.y())).red(), 30);
+}
+
+TEST(EscortOverlayTest, StraightEdgesAreTheMessagesSegmentsInImagePixels) {
+  msg::WheelchairEstimate estimate;
+  estimate.lines = 3;
+  estimate.edges = {{Eigen::Vector2f(210, 250), Eigen::Vector2f(430, 252)},
+                    {Eigen::Vector2f(215, 255), Eigen::Vector2f(215, 330)}};
+  const widgets::OverlayLayer layer = straightEdgeLayer(estimate);
+  EXPECT_EQ(layer.name, kStraightEdgeLayer);
+  ASSERT_EQ(layer.items.size(), 1);
+  const OverlayItem& lines = layer.items[0];
+  EXPECT_EQ(lines.kind, OverlayItem::Kind::kLines);
+  ASSERT_EQ(lines.points.size(), 4);
+  expectNear(lines.points[0], QPointF(210, 250));
+  expectNear(lines.points[1], QPointF(430, 252));
+  expectNear(lines.points[2], QPointF(215, 255));
+  expectNear(lines.points[3], QPointF(215, 330));
+  EXPECT_GT(lines.color.lightness(), 200);  // white: not the model's red
+  EXPECT_LT(lines.color.hsvSaturation(), 40);
+  EXPECT_LT(lines.width, 2.0);  // thinner than the model's lines
+  // A frame without edges: an empty layer, so the last frame's go.
+  estimate.edges.clear();
+  EXPECT_TRUE(straightEdgeLayer(estimate).items.isEmpty());
+}
+
+TEST_F(OverlayViewTest, FeederDrawsTheStraightEdgesUnderTheModelWithTheirOwnToggle) {
+  // (The estimate's pose is left at the base origin: the model and its
+  // label are drawn below the image's top, where the edges are checked.)
+  CameraOverlayFeeder feeder(Config(), "escort");
+  auto estimate = std::make_shared<msg::WheelchairEstimate>();
+  estimate->header.stamp = Stamp::fromSeconds(3.0);
+  estimate->edges = {{Eigen::Vector2f(100, 60), Eigen::Vector2f(300, 60)},
+                     {Eigen::Vector2f(560, 80), Eigen::Vector2f(560, 200)}};
+  BridgeFrame frame;
+  frame.wheelchair = estimate;
+  feeder.feed(frame, 640, 480, view_);
+  const QStringList names = view_.layerNames();
+  ASSERT_TRUE(names.contains(kStraightEdgeLayer));
+  EXPECT_LT(names.indexOf(kStraightEdgeLayer), names.indexOf(kBarModelLayer))
+      << "drawn first: the model's lines go over the edges";
+  // The thin lines seldom cover a screen pixel fully (the image is scaled
+  // to the view): the brightest grey within a pixel of where the data says.
+  const auto brightest = [this](const QPointF& pixel) {
+    int most = 0;
+    for (double dy : {-1.0, 0.0, 1.0}) {
+      for (double dx : {-1.0, 0.0, 1.0}) {
+        const QColor c = colorAt(pixel + QPointF(dx, dy));
+        if (c.hsvSaturation() < 60) most = std::max(most, c.value());
+      }
+    }
+    return most;
+  };
+  EXPECT_GT(brightest(QPointF(200, 60)), 150);
+  EXPECT_GT(brightest(QPointF(560, 140)), 150);
+  EXPECT_LT(brightest(QPointF(200, 50)), 30);
+  // Off with its toggle, the model's layer untouched.
+  view_.setLayerVisible(kStraightEdgeLayer, false);
+  EXPECT_LT(brightest(QPointF(200, 60)), 30);
+  EXPECT_TRUE(view_.layerVisible(kBarModelLayer));
+  view_.setLayerVisible(kStraightEdgeLayer, true);
+  EXPECT_GT(brightest(QPointF(200, 60)), 150);
+  // An image 0.6 s newer than the estimate: the edges are stale and go.
+  auto image = std::make_shared<msg::RawImage>();
+  image->header.stamp = Stamp::fromSeconds(3.6);
+  BridgeFrame later;
+  later.color = image;
+  feeder.feed(later, 640, 480, view_);
+  EXPECT_TRUE(view_.layer(kStraightEdgeLayer).items.isEmpty());
+  EXPECT_LT(brightest(QPointF(200, 60)), 30);
 }
 
 TEST_F(OverlayViewTest, FeederKeepsTheFaceEstimateUntilCleared) {

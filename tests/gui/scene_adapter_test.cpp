@@ -109,6 +109,11 @@ TEST(SceneAdapterTest, PeopleAreColouredByUserAndKeepTrails) {
   EXPECT_EQ(people[0].color, kUserColor);
   EXPECT_FALSE(people[1].is_user);
   EXPECT_EQ(people[1].color, kOtherPersonColor);
+  // Others dark, with a light outline; the user needs none.
+  EXPECT_LT(kOtherPersonColor.value(), 100);
+  EXPECT_EQ(people[1].outline, kOtherPersonOutline);
+  EXPECT_GT(kOtherPersonOutline.value(), 2 * kOtherPersonColor.value());
+  EXPECT_FALSE(people[0].outline.isValid());
   ASSERT_EQ(people[0].trail.size(), 5);
   EXPECT_DOUBLE_EQ(people[0].trail.front().x(), 0.0);
   EXPECT_DOUBLE_EQ(people[0].trail.back().x(), 2.0);

@@ -5,16 +5,22 @@
 // parameter panel (threshold 0.5, no minimum outlier duration) the re-run
 // stops for a "collision" at about 7 s that the original never had; with a
 // stricter pointing threshold it never starts pushing; with the parameters
-// unchanged the re-run compares identical.
+// unchanged the re-run compares identical. A cancelled re-run stops within
+// a step, keeps no file and leaves the console as it was.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
+#include <QProgressBar>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTest>
+#include <QToolButton>
+#include <cstdio>
 #include <memory>
 
 #include "backend/runtime/backend.h"
@@ -23,6 +29,7 @@
 #include "gui/console_recorder.h"
 #include "gui/main_window.h"
 #include "gui/session_comparison_adapter.h"
+#include "gui/session_rerun.h"
 #include "gui/session_review.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
@@ -195,6 +202,104 @@ TEST_F(SessionRerunTest, RerunWithAStricterGestureThresholdMissesThePointing) {
   EXPECT_TRUE(view->summaryText().startsWith(
       QString("%1 events only in original, 0 only in re-run").arg(view->onlyLeftCount())))
       << view->summaryText().toStdString();
+}
+
+// The worker stops after the step it is in: cancelled once a tenth of the
+// session is re-run, it ends long before the end, and neither the output
+// nor its partial file is left behind.
+TEST_F(SessionRerunTest, CancelledRerunStopsEarlyAndKeepsNoFile) {
+  const std::string dir =
+      attendant::testing::scratchDir("session_rerun_cancel_" + std::to_string(getpid()));
+  const std::string output = dir + "/cancelled.mcap";
+  SessionRerun rerun;
+  bool finished = false;
+  bool ok = true;
+  QString message;
+  QObject::connect(&rerun, &SessionRerun::finished, [&](bool success, const QString& why) {
+    finished = true;
+    ok = success;
+    message = why;
+  });
+  ASSERT_TRUE(rerun.start(*path_, backend_->config(), backend_->seed(), output).isOk());
+  EXPECT_FALSE(rerun.cancelling());
+  for (int turns = 0; turns < 3000 && rerun.progress() < 0.1; ++turns) QTest::qWait(5);
+  ASSERT_GE(rerun.progress(), 0.1) << "the re-run did not get going";
+  EXPECT_TRUE(QFileInfo::exists(QString::fromStdString(output + kPartialSuffix)))
+      << "it records into the partial file while it runs";
+  EXPECT_FALSE(QFileInfo::exists(QString::fromStdString(output)));
+  const double at_cancel = rerun.progress();
+  QElapsedTimer since_cancel;
+  since_cancel.start();
+  rerun.cancel();
+  EXPECT_TRUE(rerun.cancelling());
+  for (int turns = 0; turns < 3000 && !finished; ++turns) QTest::qWait(5);
+  ASSERT_TRUE(finished);
+  std::printf("cancelled at %.1f %% of the session, stopped at %.1f %%, finished %lld ms later\n",
+              100 * at_cancel, 100 * rerun.progress(),
+              static_cast<long long>(since_cancel.elapsed()));
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(rerun.cancelled());
+  EXPECT_FALSE(rerun.running());
+  EXPECT_TRUE(message.contains("cancelled")) << message.toStdString();
+  EXPECT_LT(rerun.progress(), 0.9) << "it ran on (nearly) to the end";
+  EXPECT_TRUE(rerun.events().isEmpty());
+  EXPECT_TRUE(QDir(QString::fromStdString(dir)).entryList(QDir::Files).isEmpty())
+      << QDir(QString::fromStdString(dir)).entryList(QDir::Files).join(", ").toStdString();
+  // A cancel with nothing going changes nothing.
+  rerun.cancel();
+  EXPECT_FALSE(rerun.cancelling());
+}
+
+// From the console: File > Cancel re-run (also the status bar's button) is
+// there only while a re-run goes; after it the console is idle again, with
+// no comparison shown, and the next re-run runs to the end as usual.
+TEST_F(SessionRerunTest, CancelFromTheConsoleReturnsItToIdle) {
+  QAction* rerun = window_->rerunAction();
+  QAction* cancel = window_->cancelRerunAction();
+  QToolButton* button = window_->cancelRerunButton();
+  EXPECT_FALSE(cancel->isEnabled());
+  EXPECT_FALSE(button->isVisibleTo(window_.get()));
+  bool cancelled = false;
+  QObject::connect(review_.get(), &SessionReview::rerunCancelled, [&] { cancelled = true; });
+  bool compared = false;
+  auto compared_connection = QObject::connect(review_.get(), &SessionReview::rerunCompared,
+                                              [&](bool) { compared = true; });
+  rerun->trigger();
+  ASSERT_TRUE(review_->rerunning());
+  EXPECT_FALSE(rerun->isEnabled());
+  EXPECT_TRUE(cancel->isEnabled());
+  EXPECT_TRUE(button->isVisibleTo(window_.get()));
+  EXPECT_EQ(button->defaultAction(), cancel);
+  // Let it get going (the status bar counts the percent), then cancel with the button.
+  for (int turns = 0; turns < 3000; ++turns) {
+    QTest::qWait(10);
+    const QString shown = window_->statusBar()->currentMessage();
+    if (shown.endsWith("%") && !shown.endsWith(" 0 %")) break;
+  }
+  EXPECT_TRUE(window_->rerunProgressBar()->isVisibleTo(window_.get()));
+  EXPECT_GT(window_->rerunProgressBar()->value(), 0);
+  QDir().mkpath(ATTENDANT_SCREENSHOT_DIR);
+  EXPECT_TRUE(
+      window_->grab().save(QString(ATTENDANT_SCREENSHOT_DIR) + "/console_rerun_running.png"));
+  QTest::mouseClick(button, Qt::LeftButton);
+  EXPECT_TRUE(window_->statusBar()->currentMessage().startsWith("cancelling"))
+      << window_->statusBar()->currentMessage().toStdString();
+  EXPECT_FALSE(cancel->isEnabled()) << "one cancel is enough";
+  for (int turns = 0; turns < 3000 && !cancelled; ++turns) QTest::qWait(10);
+  ASSERT_TRUE(cancelled);
+  EXPECT_FALSE(compared) << "a cancelled re-run is not compared";
+  EXPECT_FALSE(review_->rerunning());
+  EXPECT_TRUE(rerun->isEnabled());
+  EXPECT_FALSE(cancel->isEnabled());
+  EXPECT_FALSE(button->isVisibleTo(window_.get()));
+  EXPECT_FALSE(window_->rerunProgressBar()->isVisibleTo(window_.get()));
+  EXPECT_FALSE(window_->comparisonView()->isVisibleTo(window_.get()));
+  EXPECT_EQ(window_->statusBar()->currentMessage(), QString("re-run cancelled"));
+  QObject::disconnect(compared_connection);
+  // Idle again: the next re-run runs to the end and compares identical.
+  rerunAndWait();
+  EXPECT_TRUE(window_->comparisonView()->summaryText().startsWith("identical"))
+      << window_->comparisonView()->summaryText().toStdString();
 }
 
 TEST(SessionComparisonAdapterTest, UnmatchedEventsSitBetweenTheMatchesInTimeOrder) {

@@ -11,6 +11,7 @@ attendant_test(test_widgets
     enrolled_users_panel_test.cpp
     enrollment_panel_test.cpp
     event_log_view_test.cpp
+    gait_top_view_test.cpp
     parameter_panel_test.cpp
     time_series_plot_test.cpp
     behavior_view_test.cpp

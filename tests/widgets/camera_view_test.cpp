@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QImage>
 #include <QPixmap>
@@ -65,6 +66,69 @@ TEST_F(CameraViewTest, LinesAndHiddenLayers) {
   EXPECT_LT(colorAt(QPointF(30, 24)).green(), 30);
   view_.setLayerVisible("bones", true);
   EXPECT_GT(colorAt(QPointF(30, 24)).green(), 200);
+}
+
+// Thin segments on a full-size camera image, as the bar filter's straight
+// edges are drawn: each lands where its endpoints say, nothing between them,
+// and the layer's toolbar toggle hides and shows them.
+TEST(CameraViewEdgesTest, ThinSegmentsLandWhereTheDataSaysAndHideWithTheirToggle) {
+  QApplication& app = attendant::testing::qtTestApp();
+  (void)app;
+  CameraView view("camera");
+  view.resize(700, 560);
+  view.show();
+  QImage black(640, 480, QImage::Format_RGB32);
+  black.fill(Qt::black);
+  view.setImage(black);
+  const QVector<QPointF> segments{{100, 100}, {300, 100},   // horizontal
+                                  {500, 60},  {500, 400},   // vertical
+                                  {80, 420},  {380, 180}};  // diagonal
+  OverlayLayer layer{"straight edges", {}};
+  layer.items.append({OverlayItem::Kind::kLines, segments, QColor(255, 255, 255, 230), 1.5, {}});
+  view.setLayer(layer);
+  const auto grabbed = [&view] {
+    QApplication::processEvents();
+    return view.canvas()->grab().toImage();
+  };
+  // A line 1.5 px wide seldom covers one screen pixel fully (the image is
+  // scaled): it is looked for within a pixel of where it should be.
+  const auto drawnAt = [&view](const QImage& image, const QPointF& pixel) {
+    const QPoint centre = view.imageToWidget(pixel).toPoint();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const QColor c = image.pixelColor(centre + QPoint(dx, dy));
+        if (c.value() > 120) return true;
+      }
+    }
+    return false;
+  };
+  // Every quarter along each segment.
+  const auto along = [&](const QImage& image) {
+    int hits = 0;
+    for (int i = 0; i + 1 < segments.size(); i += 2) {
+      for (double t : {0.25, 0.5, 0.75}) {
+        hits += drawnAt(image, segments[i] + t * (segments[i + 1] - segments[i])) ? 1 : 0;
+      }
+    }
+    return hits;
+  };
+  QImage image = grabbed();
+  EXPECT_EQ(along(image), 9);
+  // Off the segments, a few pixels aside and between them: the black image.
+  for (const QPointF& off : {QPointF(200, 106), QPointF(494, 230), QPointF(200, 300),
+                             QPointF(230, 306), QPointF(400, 100), QPointF(500, 440)}) {
+    EXPECT_FALSE(drawnAt(image, off)) << off.x() << "," << off.y();
+  }
+  QAction* toggle = view.findChild<QAction*>("layer_straight edges");
+  ASSERT_NE(toggle, nullptr);
+  toggle->trigger();
+  EXPECT_FALSE(view.layerVisible("straight edges"));
+  EXPECT_EQ(along(grabbed()), 0);
+  toggle->trigger();
+  EXPECT_EQ(along(grabbed()), 9);
+  // An empty layer (a frame without edges) draws nothing.
+  view.setLayer({"straight edges", {}});
+  EXPECT_EQ(along(grabbed()), 0);
 }
 
 TEST_F(CameraViewTest, LayerTogglesAreListedOnceEach) {

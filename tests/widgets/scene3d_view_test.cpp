@@ -32,11 +32,13 @@ QApplication* vtkApp() {
 }
 
 bool isUserRed(QRgb c) { return qRed(c) > 150 && qGreen(c) < 110 && qBlue(c) < 90; }
-bool isGrey(QRgb c) {
-  const int spread =
-      std::max({qRed(c), qGreen(c), qBlue(c)}) - std::min({qRed(c), qGreen(c), qBlue(c)});
-  return qRed(c) > 60 && spread < 40;
+// Other people: a dark slate body (bluish, darker than mid grey, but not
+// the background's (28, 31, 36)) with a light slate outline.
+bool isDarkSlate(QRgb c) {
+  return qBlue(c) >= qRed(c) + 8 && qBlue(c) >= 44 &&
+         std::max({qRed(c), qGreen(c), qBlue(c)}) < 110;
 }
+bool isLightSlate(QRgb c) { return qBlue(c) > 140 && qRed(c) > 100 && qBlue(c) >= qRed(c); }
 
 // Pixels satisfying `pred` in a square of half-size `r` around (x, y).
 template <typename Pred>
@@ -93,7 +95,8 @@ TEST_F(Scene3dViewTest, TopViewShowsTheUserCylinderAheadAndOthersToTheLeft) {
   ScenePerson other;
   other.id = 2;
   other.y = 2.5;  // 2.5 m to the robot's left: left of it on screen
-  other.color = QColor(120, 124, 132);
+  other.color = QColor(52, 60, 76);
+  other.outline = QColor(150, 166, 192);
   view_->setPeople({user, other});
   view_->setPreset(Scene3dView::Preset::kTop);
   const QImage image = frame();
@@ -114,7 +117,14 @@ TEST_F(Scene3dViewTest, TopViewShowsTheUserCylinderAheadAndOthersToTheLeft) {
   // Nothing red where the user is not: mirrored ahead/behind and left/right.
   EXPECT_EQ(countAround(image, cx, static_cast<int>(cy + 2.0 * px_per_m), 8, isUserRed), 0);
   EXPECT_EQ(countAround(image, other_x, cy, 5, isUserRed), 0);
-  EXPECT_GT(countAround(image, other_x, cy, 5, isGrey), 100);
+  // The other person dark inside, the light ring round its edge (0.22 m).
+  EXPECT_GT(countAround(image, other_x, cy, 5, isDarkSlate), 100)
+      << std::hex << image.pixel(other_x, cy);
+  EXPECT_EQ(countAround(image, other_x, cy, 5, isLightSlate), 0);
+  const int ring = static_cast<int>(std::lround(0.22 * px_per_m));
+  EXPECT_GT(countAround(image, other_x, cy, ring + 3, isLightSlate), 4 * ring);
+  // The user has no ring: nothing light slate there.
+  EXPECT_EQ(countAround(image, user_x, user_y, ring + 3, isLightSlate), 0);
   // The robot model (white) at the centre.
   EXPECT_GT(countAround(image, cx, cy, 4, [](QRgb c) { return qGray(c) > 180; }), 20);
 }

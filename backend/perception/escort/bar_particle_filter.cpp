@@ -64,7 +64,7 @@ void BarParticleFilter::extractCues(const RgbdImages& images, const RgbdGeometry
   roi_ = geometry.projectBox(bmin, bmax, 4);
   grid_.clear();
   points_.clear();
-  lines_ = 0;
+  lines_.clear();
   if (roi_.area() <= 0) return;
   geometry.backprojectGrid(images.depth_mm, roi_, options_.point_stride, &grid_);
   for (const PixelPoint& p : grid_) {
@@ -78,16 +78,17 @@ void BarParticleFilter::extractCues(const RgbdImages& images, const RgbdGeometry
   // Straight edges in the region only.
   cv::cvtColor(images.rgb(roi_), grey_, cv::COLOR_RGB2GRAY);
   cv::Canny(grey_, edges_, options_.canny_low, options_.canny_high);
-  std::vector<cv::Vec4i> lines;
-  cv::HoughLinesP(edges_, lines, 1.0, CV_PI / 180.0, options_.hough_threshold,
+  cv::HoughLinesP(edges_, lines_, 1.0, CV_PI / 180.0, options_.hough_threshold,
                   options_.hough_min_length, options_.hough_max_gap);
-  lines_ = static_cast<int>(lines.size());
   line_mask_.create(roi_.size(), CV_8UC1);
   line_mask_.setTo(255);
-  for (const cv::Vec4i& l : lines) {
+  for (const cv::Vec4i& l : lines_) {
     cv::line(line_mask_, {l[0], l[1]}, {l[2], l[3]}, cv::Scalar(0), 1);
   }
   cv::distanceTransform(line_mask_, edge_distance_, cv::DIST_L2, 3);
+  // Out of the region's coordinates, for lines().
+  const cv::Vec4i offset(roi_.x, roi_.y, roi_.x, roi_.y);
+  for (cv::Vec4i& l : lines_) l += offset;
 }
 
 double BarParticleFilter::likelihood(const Pose2D& pose, const RgbdGeometry& geometry) const {
@@ -162,7 +163,7 @@ BarEstimate BarParticleFilter::update(const RgbdImages& images, const RgbdGeomet
   out.spread_yaw = std::sqrt(vyaw);
   out.best_likelihood = best;
   out.points = static_cast<int>(points_.size());
-  out.lines = lines_;
+  out.lines = static_cast<int>(lines_.size());
   out.converged = out.spread_xy < options_.converged_xy &&
                   out.spread_yaw < options_.converged_yaw && best >= options_.converged_likelihood;
   estimate_ = out;

@@ -71,6 +71,10 @@ class BarParticleFilter {
 
   const std::vector<BarParticle>& particles() const { return particles_; }
   const BarEstimate& estimate() const { return estimate_; }
+  // The straight edges of the last update's frame (x0, y0, x1, y1), pixels
+  // of the full colour image (HoughLinesP's endpoints, shifted out of the
+  // region of interest); estimate().lines of them.
+  const std::vector<cv::Vec4i>& lines() const { return lines_; }
   const WheelchairModel& model() const { return model_; }
   // The likelihood of one pose on the cues of the last update (for tests).
   double likelihood(const Pose2D& pose, const RgbdGeometry& geometry) const;
@@ -91,7 +95,7 @@ class BarParticleFilter {
   std::vector<Eigen::Vector3f> points_;  // base frame
   cv::Rect roi_;
   cv::Mat grey_, edges_, line_mask_, edge_distance_;
-  int lines_ = 0;
+  std::vector<cv::Vec4i> lines_;  // full-image pixels
 };
 
 }  // namespace attendant::perception

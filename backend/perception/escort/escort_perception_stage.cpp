@@ -1,5 +1,6 @@
 #include "backend/perception/escort/escort_perception_stage.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "backend/core/logging.h"
@@ -45,6 +46,25 @@ msg::CommandKind commandOf(msg::GestureKind kind) {
 bool awayFromUser(const std::string& state) {
   return state == "walking_to_object" || state == "picking_up" || state == "returning" ||
          state == "recognising_bar" || state == "grasping";
+}
+
+// The longest `max` of the bar filter's straight edges, as the message carries them.
+std::vector<msg::ImageSegment> longestEdges(const std::vector<cv::Vec4i>& lines, std::size_t max) {
+  std::vector<msg::ImageSegment> edges;
+  edges.reserve(lines.size());
+  for (const cv::Vec4i& l : lines) {
+    edges.push_back({Eigen::Vector2f(static_cast<float>(l[0]), static_cast<float>(l[1])),
+                     Eigen::Vector2f(static_cast<float>(l[2]), static_cast<float>(l[3]))});
+  }
+  if (edges.size() > max) {
+    const auto longer = [](const msg::ImageSegment& a, const msg::ImageSegment& b) {
+      return (a.to - a.from).squaredNorm() > (b.to - b.from).squaredNorm();
+    };
+    std::nth_element(edges.begin(), edges.begin() + static_cast<std::ptrdiff_t>(max), edges.end(),
+                     longer);
+    edges.resize(max);
+  }
+  return edges;
 }
 
 // Walking away with the hands off the bar: no bar to track.
@@ -204,6 +224,7 @@ void EscortPerceptionStage::runBarFilter(const msg::Header& header, const RgbdIm
   out.spread_yaw = estimate.spread_yaw;
   out.points = static_cast<std::uint32_t>(estimate.points);
   out.lines = static_cast<std::uint32_t>(estimate.lines);
+  out.edges = longestEdges(bar_->lines(), msg::kMaxWheelchairEdges);
   bus_->publish(topics::kWheelchair, std::move(out));
   if (publish_particles) {
     msg::ParticleSet set;

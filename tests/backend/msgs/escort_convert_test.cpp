@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "backend/msgs/topics.h"
 
 namespace attendant::msg {
@@ -82,10 +84,26 @@ TEST(EscortConvertTest, GestureAndEstimatesRoundTrip) {
   w.grip_bar = makeTransform({0.63, -0.01, 0.92}, 0, 0, 0.03);
   w.converged = true;
   w.confidence = 0.4;
+  w.lines = 70;
+  w.edges = {{{212.0f, 250.0f}, {431.0f, 253.0f}}, {{215.5f, 255.0f}, {216.0f, 330.25f}}};
   const WheelchairEstimate wout = roundTrip(w);
   EXPECT_DOUBLE_EQ(wout.pose.yaw, 0.03);
   EXPECT_NEAR(wout.grip_bar.translation().z(), 0.92, 1e-12);
   EXPECT_TRUE(wout.converged);
+  EXPECT_EQ(wout.lines, 70u);
+  ASSERT_EQ(wout.edges.size(), 2u);
+  EXPECT_EQ(wout.edges[0].from, Eigen::Vector2f(212.0f, 250.0f));
+  EXPECT_EQ(wout.edges[0].to, Eigen::Vector2f(431.0f, 253.0f));
+  EXPECT_EQ(wout.edges[1].from, Eigen::Vector2f(215.5f, 255.0f));
+  EXPECT_EQ(wout.edges[1].to, Eigen::Vector2f(216.0f, 330.25f));
+  // Without edges (a recording from before they were published): none.
+  w.edges.clear();
+  EXPECT_TRUE(roundTrip(w).edges.empty());
+  // Arrays of different lengths are rejected.
+  ::attendant::WheelchairEstimate broken;
+  toProto(w, &broken);
+  broken.add_edge_u0(1.0f);
+  EXPECT_THROW(fromProto(broken), std::invalid_argument);
 
   FaceEstimate f;
   f.found = true;

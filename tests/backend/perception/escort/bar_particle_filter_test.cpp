@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -64,10 +65,59 @@ TEST(BarParticleFilterTest, TrueBarPoseIsMoreLikelyThanOffsetPoses) {
   const BarEstimate e = filter.update(frame.images, geometry);
   EXPECT_GT(e.points, 50);
   EXPECT_GT(e.lines, 0);
+  ASSERT_EQ(filter.lines().size(), static_cast<std::size_t>(e.lines));
   const double at_truth = filter.likelihood(truth, geometry);
   EXPECT_GT(at_truth, filter.likelihood({truth.x + 0.05, truth.y, truth.yaw}, geometry));
   EXPECT_GT(at_truth, filter.likelihood({truth.x, truth.y + 0.05, truth.yaw}, geometry));
   EXPECT_GT(at_truth, filter.likelihood({truth.x, truth.y, truth.yaw + 0.1}, geometry));
+}
+
+// Point-to-segment distance in pixels.
+double distanceToSegment(const Eigen::Vector2d& p, const cv::Vec4i& l) {
+  const Eigen::Vector2d a(l[0], l[1]), b(l[2], l[3]);
+  const double t = std::clamp((p - a).dot(b - a) / std::max(1e-9, (b - a).squaredNorm()), 0.0, 1.0);
+  return (a + t * (b - a) - p).norm();
+}
+
+// lines() are in pixels of the whole image (not of the filter's region of
+// interest): one of them runs along the grip bar's top edge where the
+// camera sees it, end to end inside the image.
+TEST(BarParticleFilterTest, StraightEdgesAreInFullImagePixelsOnTheBar) {
+  EscortSimScene scene(11);
+  const Pose2D chair = EscortSimScene::nominalChair();
+  const Pose2D truth = EscortSimScene::barOf(chair);
+  const WheelchairModel model = loadModel();
+  BarParticleFilter filter({}, model, Rng(3));
+  filter.reset(truth, 0.0, 0.0);
+  const RgbdGeometry geometry = scene.geometry();
+  testing::EscortFrame frame = scene.render(chair, testing::seated());
+  filter.update(frame.images, geometry);
+  ASSERT_FALSE(filter.lines().empty());
+  const int width = frame.images.rgb.cols, height = frame.images.rgb.rows;
+  for (const cv::Vec4i& l : filter.lines()) {
+    for (int k : {0, 2}) {
+      EXPECT_GE(l[k], 0);
+      EXPECT_LT(l[k], width);
+      EXPECT_GE(l[k + 1], 0);
+      EXPECT_LT(l[k + 1], height);
+    }
+  }
+  // The bar's top edge (the model's highest), at the true pose, in the image.
+  const ModelEdge& top = *std::max_element(model.edges().begin(), model.edges().end(),
+                                           [](const ModelEdge& a, const ModelEdge& b) {
+                                             return a.from.z() + a.to.z() < b.from.z() + b.to.z();
+                                           });
+  const Eigen::Vector3d middle = (0.5f * (top.from + top.to)).cast<double>();
+  const Eigen::Vector3f base = (truth.toIsometry() * middle).cast<float>();
+  Eigen::Vector2f pixel;
+  ASSERT_TRUE(geometry.project(base, &pixel));
+  double nearest = 1e9;
+  for (const cv::Vec4i& l : filter.lines()) {
+    nearest = std::min(nearest, distanceToSegment(pixel.cast<double>(), l));
+  }
+  std::printf("%zu straight edges; the nearest %.1f px from the bar's top edge at (%.0f, %.0f)\n",
+              filter.lines().size(), nearest, pixel.x(), pixel.y());
+  EXPECT_LT(nearest, 6.0);
 }
 
 struct PoseCase {

@@ -177,5 +177,28 @@ TEST(EscortPerceptionStageTest, BarEstimateConvergesOnTheHeldBar) {
   EXPECT_NEAR(e.grip_bar.translation().z(), sim::RobotBody::kGripBarHeight, 1e-6);
 }
 
+// The estimate carries the straight edges themselves (image pixels), at
+// most kMaxWheelchairEdges of them, and `lines` still counts all.
+TEST(EscortPerceptionStageTest, BarEstimateCarriesItsStraightEdges) {
+  StageHarness h(66, {}, {{"escort.bar_every_frames", "1"}});
+  h.run(seated(), 5);
+  ASSERT_EQ(h.chairs.size(), 5u);
+  for (const msg::WheelchairEstimate& e : h.chairs) {
+    EXPECT_GT(e.lines, 0u);
+    EXPECT_EQ(e.edges.size(), std::min<std::size_t>(e.lines, msg::kMaxWheelchairEdges));
+    for (const msg::ImageSegment& edge : e.edges) {
+      for (const Eigen::Vector2f& p : {edge.from, edge.to}) {
+        EXPECT_GE(p.x(), 0.0f);
+        EXPECT_LT(p.x(), 640.0f);
+        EXPECT_GE(p.y(), 0.0f);
+        EXPECT_LT(p.y(), 480.0f);
+      }
+      // HoughLinesP's minimum length (escort.bar_hough_min_length, 20 px),
+      // less a pixel for the rounding of the endpoints.
+      EXPECT_GE((edge.to - edge.from).norm(), 19.0f);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace attendant::perception
