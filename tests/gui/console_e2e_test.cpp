@@ -22,6 +22,7 @@
 #include "gui/console_app.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "tests/support/scenario_backend.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/attitude_monitor_view.h"
@@ -43,13 +44,7 @@ class ConsoleTest : public ::testing::Test {
   void open(const std::string& scenario, const std::vector<std::string>& settings = {}) {
     attendant::testing::qtTestApp();
     applyConsoleTheme();
-    BackendOptions options;
-    options.scenario_path = attendant::testing::sourceDir() + "/sessions/scenarios/" + scenario;
-    for (const std::string& setting : settings) {
-      const Status applied = options.config.applyAssignment(setting);
-      ASSERT_TRUE(applied.isOk()) << applied.message();
-    }
-    auto created = Backend::create(std::move(options));
+    auto created = attendant::testing::backendOnScenario(scenario, settings);
     ASSERT_TRUE(created.isOk()) << created.status().message();
     backend_ = std::move(created.value());
     states_sub_ = backend_->subscribe(topics::kBehaviorState,

@@ -31,6 +31,7 @@
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
 #include "gui/skeleton_adapter.h"
+#include "tests/support/scenario_backend.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/camera_view.h"
@@ -116,16 +117,10 @@ class EnrollmentPickTest : public ::testing::Test {
   void SetUp() override {
     if (vtkApp() == nullptr) GTEST_SKIP() << "no X server (run under xvfb-run)";
     applyConsoleTheme();
-    BackendOptions options;
-    options.scenario_path =
-        attendant::testing::sourceDir() + "/sessions/scenarios/enroll_live_face.yaml";
     const std::string store = attendant::testing::scratchDir("enrollment_pick") + "/users.db";
-    for (const std::string& setting :
-         {"enrollment.store_path=" + store, std::string("enrollment.capture_frames=30")}) {
-      const Status applied = options.config.applyAssignment(setting);
-      ASSERT_TRUE(applied.isOk()) << applied.message();
-    }
-    auto created = Backend::create(std::move(options));
+    auto created = attendant::testing::backendOnScenario(
+        "enroll_live_face.yaml",
+        {"enrollment.store_path=" + store, "enrollment.capture_frames=30"});
     ASSERT_TRUE(created.isOk()) << created.status().message();
     backend_ = std::move(created.value());
     enrollment_sub_ = backend_->subscribe(

@@ -13,6 +13,7 @@
 #include "gui/console_app.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "tests/support/scenario_backend.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/gait_view.h"
@@ -23,10 +24,7 @@ namespace {
 TEST(GaitViewE2eTest, TopViewFollowsTheWheelchairWalk) {
   attendant::testing::qtTestApp();
   applyConsoleTheme();
-  BackendOptions options;
-  options.scenario_path =
-      attendant::testing::sourceDir() + "/sessions/scenarios/wheelchair_human_led.yaml";
-  auto created = Backend::create(std::move(options));
+  auto created = attendant::testing::backendOnScenario("wheelchair_human_led.yaml");
   ASSERT_TRUE(created.isOk()) << created.status().message();
   std::unique_ptr<Backend> backend = std::move(created.value());
   MainWindow window;

@@ -19,6 +19,7 @@
 #include "gui/console_options.h"
 #include "gui/dock_names.h"
 #include "gui/main_window.h"
+#include "tests/support/scenario_backend.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 
@@ -96,10 +97,7 @@ class EscortConsole {
   EscortConsole() {
     attendant::testing::qtTestApp();
     applyConsoleTheme();
-    BackendOptions options;
-    options.scenario_path =
-        attendant::testing::sourceDir() + "/sessions/scenarios/wheelchair_human_led.yaml";
-    auto created = Backend::create(std::move(options));
+    auto created = attendant::testing::backendOnScenario("wheelchair_human_led.yaml");
     if (!created.isOk()) {
       ADD_FAILURE() << created.status().message();
       return;

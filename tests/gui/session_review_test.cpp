@@ -26,6 +26,7 @@
 #include "gui/dress_patch_adapter.h"
 #include "gui/escort_overlay_adapter.h"
 #include "gui/main_window.h"
+#include "tests/support/scenario_backend.h"
 #include "tests/support/test_paths.h"
 #include "tests/widgets/qt_test_app.h"
 #include "widgets/behavior_view.h"
@@ -83,10 +84,7 @@ class SessionReviewTest : public ::testing::Test {
   // The live console records 3 s; the operator sends GO_FORWARD at 0.5 s so
   // the state at 2 s differs from the state at the start.
   static void record() {
-    BackendOptions options;
-    options.scenario_path =
-        attendant::testing::sourceDir() + "/sessions/scenarios/wheelchair_human_led.yaml";
-    auto created = Backend::create(std::move(options));
+    auto created = attendant::testing::backendOnScenario("wheelchair_human_led.yaml");
     ASSERT_TRUE(created.isOk()) << created.status().message();
     std::unique_ptr<Backend> backend = std::move(created.value());
     live_states_ = new StateHistory(*backend);
