@@ -101,6 +101,16 @@ QRectF freeSpot(QRectF plate, const QVector<QRectF>& taken, double limit) {
 
 }  // namespace
 
+QString triggerLabel(const QStringList& triggers, const QFontMetricsF& metrics, double max_width) {
+  QString text = triggers.join(", ");
+  for (int shown = triggers.size() - 1; shown >= 1 && metrics.horizontalAdvance(text) > max_width;
+       --shown) {
+    text = QStringList(triggers.mid(0, shown)).join(", ") +
+           QString(" +%1").arg(triggers.size() - shown);
+  }
+  return text;
+}
+
 const QColor StateDiagram::kCurrentFill(30, 110, 170);
 const QColor StateDiagram::kStateFill(44, 47, 54);
 
@@ -233,7 +243,7 @@ void StateDiagram::paintEvent(QPaintEvent* /*event*/) {
   const QFontMetricsF metrics(small);
   QVector<QRectF> taken = boxes;
   for (const auto& [shape, triggers] : exits) {
-    const QString text = triggers.join(", ");
+    const QString text = triggerLabel(triggers, metrics, 0.4 * width());
     QRectF plate(0, 0, metrics.horizontalAdvance(text) + 6, metrics.height() + 2);
     plate.moveCenter(shape.at(0.5));
     plate.moveLeft(std::clamp(plate.left(), 0.0, std::max(0.0, width() - plate.width())));

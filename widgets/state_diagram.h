@@ -7,6 +7,7 @@
 #pragma once
 
 #include <QColor>
+#include <QFontMetricsF>
 #include <QRectF>
 #include <QString>
 #include <QStringList>
@@ -20,6 +21,12 @@ struct StateDiagramEdge {
   QString to;
   QString trigger;  // a command name or the condition that changes the state
 };
+
+// An arrow's label: its triggers joined with ", ", or as many as fit in
+// `max_width` (pixels of `metrics`) followed by "+N" for the rest (the
+// escort's stop has five triggers; written out they cross the boxes). At
+// least the first trigger is kept.
+QString triggerLabel(const QStringList& triggers, const QFontMetricsF& metrics, double max_width);
 
 // GUI thread only.
 class StateDiagram : public QWidget {

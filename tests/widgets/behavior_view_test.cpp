@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QFontMetricsF>
 #include <QImage>
 
 #include "tests/widgets/qt_test_app.h"
@@ -72,6 +74,19 @@ TEST(StateDiagramTest, FillsTheCurrentStateAndListsItsExits) {
   EXPECT_EQ(diagram.exits(), QStringList({"STOP_FOLLOWING"}));
   EXPECT_EQ(fillOf(diagram, "FOLLOWING"), StateDiagram::kCurrentFill);
   EXPECT_EQ(fillOf(diagram, "TRACKING"), StateDiagram::kStateFill);
+}
+
+TEST(StateDiagramTest, ALongTriggerListIsCutToWhatFitsWithTheRestCounted) {
+  attendant::testing::qtTestApp();
+  const QFontMetricsF metrics(QApplication::font());
+  const QStringList stop = {"STOP", "EMERGENCY_STOP", "obstacle_ahead", "collision",
+                            "stop_gesture"};
+  EXPECT_EQ(triggerLabel(stop, metrics, 1e6), stop.join(", "));
+  const double two = metrics.horizontalAdvance("STOP, EMERGENCY_STOP +3");
+  EXPECT_EQ(triggerLabel(stop, metrics, two), "STOP, EMERGENCY_STOP +3");
+  EXPECT_EQ(triggerLabel(stop, metrics, two - 1.0), "STOP +4");
+  EXPECT_EQ(triggerLabel(stop, metrics, 1.0), "STOP +4") << "the first trigger always shows";
+  EXPECT_EQ(triggerLabel({"GO_FORWARD"}, metrics, 1.0), "GO_FORWARD");
 }
 
 TEST(StateDiagramTest, EdgesNamingUnknownStatesAddThem) {
