@@ -17,8 +17,29 @@ const QColor kTermColors[] = {QColor(120, 170, 255), QColor(150, 220, 150), QCol
                               QColor(230, 120, 200), QColor(230, 230, 120)};
 
 constexpr int kColumns = 2;
-constexpr double kMargin = 4.0;   // px between plots
-constexpr double kLabelH = 14.0;  // px, the variable name above each plot
+constexpr double kMargin = 4.0;    // px between plots
+constexpr double kLabelH = 14.0;   // px, the variable name above each plot
+constexpr double kLabelPad = 3.0;  // px kept free between two term names
+
+// x of a term's peak; the middle of its plateau when it has one (a
+// trapezoid's name then sits over the flat top, not at its corner).
+double peakX(const MembershipTerm& term) {
+  double peak = -1.0;
+  for (const QPointF& p : term.curve) peak = std::max(peak, p.y());
+  double first = 0.0;
+  double last = 0.0;
+  bool found = false;
+  for (const QPointF& p : term.curve) {
+    if (p.y() < peak - 1e-9) {
+      if (found) break;  // only the first plateau
+      continue;
+    }
+    if (!found) first = p.x();
+    last = p.x();
+    found = true;
+  }
+  return (first + last) / 2.0;
+}
 
 }  // namespace
 
@@ -80,14 +101,45 @@ double MembershipPanel::pixelX(int variable, double x) const {
   return r.left() + (std::clamp(x, v.min, v.max) - v.min) / span * r.width();
 }
 
+QFont MembershipPanel::labelFont() const {
+  QFont small = font();
+  small.setPointSizeF(std::max(6.0, font().pointSizeF() - 1.5));
+  return small;
+}
+
+QVector<QRectF> MembershipPanel::termLabelRects(int variable) const {
+  if (variable < 0 || variable >= variables_.size()) return {};
+  const QRectF r = plotRect(variable);
+  const QFontMetricsF metrics(labelFont());
+  QVector<QRectF> placed;
+  for (const MembershipTerm& term : variables_[variable].terms) {
+    if (term.curve.isEmpty()) {
+      placed.append(QRectF());
+      continue;
+    }
+    const double w = metrics.horizontalAdvance(term.name);
+    const double left =
+        std::max(r.left(), std::min(pixelX(variable, peakX(term)) - w / 2.0, r.right() - w));
+    // First free row from the top: names stay over their peak, and a name
+    // that would touch an earlier one goes one line lower.
+    QRectF label(left, r.top(), w, metrics.height());
+    const auto collides = [&](const QRectF& candidate) {
+      const QRectF padded = candidate.adjusted(-kLabelPad, 0, kLabelPad, 0);
+      return std::any_of(placed.begin(), placed.end(),
+                         [&](const QRectF& other) { return padded.intersects(other); });
+    };
+    while (collides(label)) label.translate(0, metrics.height());
+    placed.append(label);
+  }
+  return placed;
+}
+
 void MembershipPanel::paintEvent(QPaintEvent* /*event*/) {
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
   painter.fillRect(rect(), kBackground);
-  QFont small = font();
-  small.setPointSizeF(std::max(6.0, font().pointSizeF() - 1.5));
-  painter.setFont(small);
-  const QFontMetricsF metrics(small);
+  painter.setFont(labelFont());
+  const QFontMetricsF metrics(labelFont());
   for (int i = 0; i < variables_.size(); ++i) {
     const MembershipVariable& v = variables_[i];
     const QRectF r = plotRect(i);
@@ -104,28 +156,16 @@ void MembershipPanel::paintEvent(QPaintEvent* /*event*/) {
                      QString::number(v.min, 'g', 3));
     painter.drawText(QRectF(r.right() - 40, r.bottom() + 1, 40, kLabelH), Qt::AlignRight,
                      QString::number(v.max, 'g', 3));
+    const QVector<QRectF> labels = termLabelRects(i);
     for (int t = 0; t < v.terms.size(); ++t) {
       const MembershipTerm& term = v.terms[t];
       if (term.curve.isEmpty()) continue;
       const QColor color = kTermColors[t % std::size(kTermColors)];
       QPainterPath path(toPixel(term.curve.front()));
-      double peak_x = term.curve.front().x();
-      double peak = -1.0;
-      for (const QPointF& p : term.curve) {
-        path.lineTo(toPixel(p));
-        if (p.y() > peak) {
-          peak = p.y();
-          peak_x = p.x();
-        }
-      }
+      for (const QPointF& p : term.curve) path.lineTo(toPixel(p));
       painter.setPen(QPen(color, 1.5));
       painter.drawPath(path);
-      // The term's name over its peak (the middle of a plateau is nicer,
-      // the first maximum is good enough to tell the sets apart).
-      const QPointF at = toPixel({peak_x, 1.0});
-      const double w = metrics.horizontalAdvance(term.name);
-      const double left = std::clamp(at.x() - w / 2.0, r.left(), r.right() - w);
-      painter.drawText(QPointF(left, r.top() + metrics.ascent()), term.name);
+      painter.drawText(QPointF(labels[t].left(), labels[t].top() + metrics.ascent()), term.name);
     }
     if (thresholds_[i]) {
       painter.setPen(QPen(kThreshold, 1.0, Qt::DashLine));

@@ -50,6 +50,10 @@ class MembershipPanel : public QWidget {
   // Where one variable's plot area is, and the pixel x of a value in it (tests).
   QRectF plotRect(int variable) const;
   double pixelX(int variable, double x) const;
+  // Where each term's name of one variable is drawn, in term order: centred
+  // over the term's peak (the middle of a plateau) and moved down a row when
+  // it would overlap an earlier name, so close sets stay readable (tests).
+  QVector<QRectF> termLabelRects(int variable) const;
 
   QSize minimumSizeHint() const override { return {240, 160}; }
   QSize sizeHint() const override { return {360, 240}; }
@@ -59,6 +63,7 @@ class MembershipPanel : public QWidget {
 
  private:
   int indexOf(const QString& variable) const;
+  QFont labelFont() const;
 
   QVector<MembershipVariable> variables_;
   QVector<QVector<MembershipMarker>> markers_;

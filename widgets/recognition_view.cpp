@@ -1,6 +1,11 @@
 #include "widgets/recognition_view.h"
 
+#include <QEvent>
+#include <QFontMetricsF>
+#include <QHelpEvent>
 #include <QPainter>
+#include <QRegularExpression>
+#include <QToolTip>
 #include <algorithm>
 
 namespace attendant::widgets {
@@ -11,24 +16,86 @@ constexpr double kLabelWidth = 52;
 constexpr double kBarHeight = 12;
 constexpr double kBarGap = 3;
 constexpr double kHeaderHeight = 18;
-constexpr double kRuleLineHeight = 14;
-constexpr int kRulesShown = 3;
+constexpr double kRuleIndent = 8;
+constexpr double kRuleGap = 2;  // px between two wrapped rules
 const char* const kBarNames[] = {"face", "body", "dress", "fused"};
+constexpr int kWrap = Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap;
+
+// "body_similarity is HIGH" -> "body HIGH"; "x is not HIGH" -> "x not HIGH".
+QString compactProposition(const QString& proposition) {
+  static const QRegularExpression kIs(QStringLiteral("^\\s*(\\S+)\\s+is\\s+(.+?)\\s*$"),
+                                      QRegularExpression::CaseInsensitiveOption);
+  const QRegularExpressionMatch m = kIs.match(proposition);
+  if (!m.hasMatch()) return proposition.trimmed();
+  return m.captured(1).section('_', 0, 0) + ' ' + m.captured(2);
+}
 
 }  // namespace
+
+QString compactRule(const QString& rule) {
+  static const QRegularExpression kRule(
+      QStringLiteral("^\\s*if\\s+(.+?)\\s+then\\s+(.+?)\\s*(\\(\\s*([-+0-9.eE]+)\\s*\\))?\\s*$"),
+      QRegularExpression::CaseInsensitiveOption);
+  static const QRegularExpression kJunction(QStringLiteral("\\s+(and|or)\\s+"),
+                                            QRegularExpression::CaseInsensitiveOption);
+  const QRegularExpressionMatch m = kRule.match(rule);
+  if (!m.hasMatch()) return rule;
+  const QString antecedent = m.captured(1);
+  QString out;
+  int from = 0;
+  QRegularExpressionMatchIterator it = kJunction.globalMatch(antecedent);
+  while (it.hasNext()) {
+    const QRegularExpressionMatch j = it.next();
+    out += compactProposition(antecedent.mid(from, j.capturedStart() - from));
+    out += j.captured(1).compare(QLatin1String("and"), Qt::CaseInsensitive) == 0
+               ? QStringLiteral(" \u2227 ")
+               : QStringLiteral(" \u2228 ");
+    from = j.capturedEnd();
+  }
+  out += compactProposition(antecedent.mid(from));
+  out += QStringLiteral(" \u2192 ") + compactProposition(m.captured(2));
+  if (!m.captured(4).isEmpty()) out += QStringLiteral("  ") + m.captured(4);
+  return out;
+}
 
 RecognitionView::RecognitionView(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 120); }
 
 void RecognitionView::setPeople(const QVector<PersonScores>& people, double accept_threshold) {
   people_ = people;
   threshold_ = accept_threshold;
-  setMinimumHeight(static_cast<int>(rowTop(people_.size()) + kMargin));
+  updateMinimumHeight();
   update();
 }
 
+// The wrapped rules' height depends on the width, so the height the rows
+// need is recomputed whenever the dock is resized.
+void RecognitionView::updateMinimumHeight() {
+  setMinimumHeight(static_cast<int>(rowTop(people_.size()) + kMargin));
+}
+
+void RecognitionView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  updateMinimumHeight();
+}
+
+int RecognitionView::rulesShown(int person) const {
+  return std::min(kRulesShown, static_cast<int>(people_[person].fired_rules.size()));
+}
+
+double RecognitionView::ruleTextWidth() const {
+  return std::max(40.0, width() - 2 * kMargin - kRuleIndent);
+}
+
+double RecognitionView::ruleHeight(const QString& text) const {
+  const QFontMetricsF metrics(font());
+  const QRectF bounds(0, 0, ruleTextWidth(), 1e6);
+  return metrics.boundingRect(bounds, kWrap, text).height();
+}
+
 double RecognitionView::rowHeight(int person) const {
-  const int rules = std::min(kRulesShown, static_cast<int>(people_[person].fired_rules.size()));
-  return kHeaderHeight + kBarCount * (kBarHeight + kBarGap) + rules * kRuleLineHeight + kMargin;
+  double rules = 0;
+  for (int r = 0; r < rulesShown(person); ++r) rules += ruleHeight(ruleText(person, r)) + kRuleGap;
+  return kHeaderHeight + kBarCount * (kBarHeight + kBarGap) + rules + kMargin;
 }
 
 double RecognitionView::rowTop(int person) const {
@@ -77,6 +144,41 @@ double RecognitionView::thresholdX() const {
   return left + width * threshold_;
 }
 
+QString RecognitionView::ruleText(int person, int rule) const {
+  if (person < 0 || person >= people_.size() || rule < 0 || rule >= rulesShown(person)) return {};
+  return compactRule(people_[person].fired_rules[rule]);
+}
+
+QString RecognitionView::ruleToolTip(int person, int rule) const {
+  if (person < 0 || person >= people_.size() || rule < 0 || rule >= rulesShown(person)) return {};
+  return people_[person].fired_rules[rule];
+}
+
+QRectF RecognitionView::ruleRect(int person, int rule) const {
+  if (person < 0 || person >= people_.size() || rule < 0 || rule >= rulesShown(person)) return {};
+  double y = barFrame(person, kFused).bottom() + kBarGap;
+  for (int r = 0; r < rule; ++r) y += ruleHeight(ruleText(person, r)) + kRuleGap;
+  return QRectF(kMargin + kRuleIndent, y, ruleTextWidth(), ruleHeight(ruleText(person, rule)));
+}
+
+bool RecognitionView::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(event);
+    for (int p = 0; p < people_.size(); ++p) {
+      for (int r = 0; r < rulesShown(p); ++r) {
+        if (ruleRect(p, r).contains(help->pos())) {
+          QToolTip::showText(help->globalPos(), ruleToolTip(p, r), this);
+          return true;
+        }
+      }
+    }
+    QToolTip::hideText();
+    event->ignore();
+    return true;
+  }
+  return QWidget::event(event);
+}
+
 void RecognitionView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), QColor(22, 24, 29));
@@ -121,14 +223,7 @@ void RecognitionView::paintEvent(QPaintEvent*) {
     painter.drawLine(QPointF(thresholdX(), fused.top() - 2),
                      QPointF(thresholdX(), fused.bottom() + 2));
     painter.setPen(QColor(190, 195, 205));
-    double y = fused.bottom() + kBarGap;
-    for (int r = 0; r < std::min(kRulesShown, static_cast<int>(person.fired_rules.size())); ++r) {
-      painter.drawText(QRectF(kMargin + 8, y, width() - 2 * kMargin - 8, kRuleLineHeight),
-                       Qt::AlignLeft | Qt::AlignVCenter,
-                       painter.fontMetrics().elidedText(person.fired_rules[r], Qt::ElideRight,
-                                                        static_cast<int>(width() - 3 * kMargin)));
-      y += kRuleLineHeight;
-    }
+    for (int r = 0; r < rulesShown(p); ++r) painter.drawText(ruleRect(p, r), kWrap, ruleText(p, r));
   }
 }
 

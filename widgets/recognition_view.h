@@ -22,6 +22,12 @@ struct PersonScores {
   QStringList fired_rules;      // strongest first, "IF ... THEN ... (0.62)"
 };
 
+// The compact form of a fired rule, so that it fits a dock's width:
+// "face LOW ∧ body HIGH → user VERY_HIGH  0.62". Variable names are cut at their
+// first '_', "and" becomes U+2227, "or" U+2228, "then" U+2192, and the trailing
+// "(strength)" is kept. Text that is not "if ... then ..." is returned unchanged.
+QString compactRule(const QString& rule);
+
 // GUI thread only.
 class RecognitionView : public QWidget {
   Q_OBJECT
@@ -39,16 +45,29 @@ class RecognitionView : public QWidget {
   QRectF barFill(int person, Bar bar) const;
   // x of the threshold line across the fused bars.
   double thresholdX() const;
+  // The strongest fired rules shown per person, and where each one is drawn
+  // (word-wrapped to the view's width), its shown text (compact form) and
+  // its tooltip (the full rule); empty when the rule is not shown.
+  static constexpr int kRulesShown = 3;
+  QRectF ruleRect(int person, int rule) const;
+  QString ruleText(int person, int rule) const;
+  QString ruleToolTip(int person, int rule) const;
 
   QSize sizeHint() const override { return QSize(360, 260); }
 
  protected:
+  bool event(QEvent* event) override;
   void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   double rowHeight(int person) const;
   double rowTop(int person) const;
   std::optional<double> value(int person, Bar bar) const;
+  int rulesShown(int person) const;
+  double ruleTextWidth() const;
+  double ruleHeight(const QString& text) const;
+  void updateMinimumHeight();
 
   QVector<PersonScores> people_;
   double threshold_ = 0.75;

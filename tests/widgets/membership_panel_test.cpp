@@ -46,5 +46,80 @@ TEST(MembershipPanelTest, MarksEachPersonsValueWhereTheAxisSays) {
             user);
 }
 
+// A triangle or trapezoid sampled like the fusion's curves (every 0.01).
+MembershipTerm term(const QString& name, double a, double b, double c, double d) {
+  MembershipTerm t{name, {}};
+  for (int i = 0; i <= 100; ++i) {
+    const double x = i / 100.0;
+    double y = 0.0;
+    if (x >= b && x <= c) {
+      y = 1.0;
+    } else if (x > a && x < b) {
+      y = (x - a) / (b - a);
+    } else if (x > c && x < d) {
+      y = (d - x) / (d - c);
+    }
+    t.curve.append({x, y});
+  }
+  return t;
+}
+
+// The sets of resources/fusion/user_fusion.fll: five output sets 0.25
+// apart, and the face sets squeezed into 0.42-0.62.
+QVector<MembershipVariable> shippedSets() {
+  const QVector<MembershipTerm> similarity = {term("LOW", -1.0, 0.0, 0.25, 0.45),
+                                              term("MEDIUM", 0.25, 0.45, 0.45, 0.65),
+                                              term("HIGH", 0.45, 0.65, 1.0, 2.0)};
+  return {{"face_distance",
+           0.0,
+           1.0,
+           {term("LOW", -1.0, 0.0, 0.42, 0.48), term("MEDIUM", 0.42, 0.48, 0.48, 0.62),
+            term("HIGH", 0.48, 0.62, 1.0, 2.0)}},
+          {"body_similarity", 0.0, 1.0, similarity},
+          {"dress_similarity", 0.0, 1.0, similarity},
+          {"user_score",
+           0.0,
+           1.0,
+           {term("VERY_LOW", -0.25, 0.0, 0.0, 0.25), term("LOW", 0.0, 0.25, 0.25, 0.5),
+            term("MEDIUM", 0.25, 0.5, 0.5, 0.75), term("HIGH", 0.5, 0.75, 0.75, 1.0),
+            term("VERY_HIGH", 0.75, 1.0, 1.0, 1.25)}}};
+}
+
+TEST(MembershipPanelTest, SetNamesDoNotOverlapEvenWhereSetsAreClose) {
+  attendant::testing::qtTestApp();
+  // Dock widths seen in the console, down to the panel's minimum.
+  for (const int width : {240, 300, 360, 480}) {
+    MembershipPanel panel;
+    panel.resize(width, 240);
+    panel.setVariables(shippedSets());
+    for (int v = 0; v < panel.variableCount(); ++v) {
+      const QVector<QRectF> labels = panel.termLabelRects(v);
+      ASSERT_EQ(labels.size(), shippedSets()[v].terms.size());
+      const QRectF plot = panel.plotRect(v);
+      for (int a = 0; a < labels.size(); ++a) {
+        EXPECT_GE(labels[a].left(), plot.left() - 1e-9) << "width " << width << " var " << v;
+        EXPECT_LE(labels[a].bottom(), plot.bottom()) << "width " << width << " var " << v;
+        for (int b = a + 1; b < labels.size(); ++b) {
+          EXPECT_FALSE(labels[a].intersects(labels[b]))
+              << "width " << width << " variable " << v << " terms " << a << " and " << b;
+        }
+      }
+    }
+  }
+}
+
+TEST(MembershipPanelTest, SetNamesStayOverTheirPeak) {
+  attendant::testing::qtTestApp();
+  MembershipPanel panel;
+  panel.resize(480, 240);
+  panel.setVariables(shippedSets());
+  const QVector<QRectF> output = panel.termLabelRects(3);
+  // MEDIUM (peak 0.5) is centred on its peak; the names in the first row stay there.
+  EXPECT_NEAR(output[2].center().x(), panel.pixelX(3, 0.5), 1.0);
+  EXPECT_NEAR(output[0].top(), panel.plotRect(3).top(), 1e-9);
+  // LOW of the face is a plateau 0-0.42: its name sits over the plateau's middle.
+  EXPECT_NEAR(panel.termLabelRects(0)[0].center().x(), panel.pixelX(0, 0.21), 1.0);
+}
+
 }  // namespace
 }  // namespace attendant::widgets
