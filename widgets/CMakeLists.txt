@@ -1,7 +1,8 @@
 # Reusable Qt5 widgets of the console: plain data in, signals out. They know
 # nothing of the backend, so they can be tested and reused on their own.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
-# The 3D scene view (scene3d_view.cpp is the only file including VTK).
+# The 3D scene view (scene3d_view.cpp and its geometry, scene3d_mesh.cpp, are
+# the only files including VTK).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources GUISupportQt
              InteractionStyle RenderingCore RenderingOpenGL2)
 
@@ -23,6 +24,7 @@ add_library(attendant_widgets STATIC
   parameter_panel.cpp
   parameter_validation.cpp
   recognition_view.cpp
+  scene3d_mesh.cpp
   scene3d_view.cpp
   score_distribution_view.cpp
   session_comparison_view.cpp
@@ -34,5 +36,5 @@ set_target_properties(attendant_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(attendant_widgets PUBLIC attendant_compile_options Qt5::Widgets
                                         PRIVATE ${VTK_LIBRARIES})
 # VTK's object factories (OpenGL2 rendering, interaction styles) register
-# through autoinit, compiled into scene3d_view.cpp, the only VTK user.
+# through autoinit, compiled into the library's VTK users (scene3d_*).
 vtk_module_autoinit(TARGETS attendant_widgets MODULES ${VTK_LIBRARIES})
